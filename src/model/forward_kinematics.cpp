@@ -64,22 +64,29 @@ Pose chainProduct(const std::array<DhRow, kDof>& dh, const std::array<DhTwist, k
 void computeLinkPoses(const RobotModel& model, const JointVector& q, LinkPoses& out) {
   const auto& links = model.links();
   const std::size_t n = links.size();
+  // All six sin/cos at once (vectorised), off the chain's critical path.
+  double sq[kDof], cq[kDof];
+  detail::fastSinCosN<kDof>(q.data(), sq, cq);
   for (std::size_t i = 0; i < n; ++i) {
     const Link& link = links[i];
     Pose& pose = out.pose[i];
     if (link.parent < 0) {
       pose = link.joint_origin;
+    } else if (link.origin_is_permutation) {
+      const Pose& parent = out.pose[static_cast<std::size_t>(link.parent)];
+      pose.translation() = parent.translation() + parent.linear() * link.joint_origin.translation();
+      for (int c = 0; c < 3; ++c)
+        pose.linear().col(c) = link.origin_sign[static_cast<std::size_t>(c)] *
+                               parent.linear().col(link.origin_axis[static_cast<std::size_t>(c)]);
     } else {
       pose = out.pose[static_cast<std::size_t>(link.parent)] * link.joint_origin;
     }
     if (link.joint < 0) continue;
-    const double angle = q[static_cast<std::size_t>(link.joint)];
+    const auto j = static_cast<std::size_t>(link.joint);
     if (link.axis.z() == 1.0) {
-      double s, c;
-      detail::fastSinCos(angle, s, c);
-      rotateAboutZ(pose.linear(), c, s);
+      rotateAboutZ(pose.linear(), cq[j], sq[j]);
     } else {
-      pose.linear() = pose.linear() * Eigen::AngleAxisd(angle, link.axis).toRotationMatrix();
+      pose.linear() = pose.linear() * Eigen::AngleAxisd(q[j], link.axis).toRotationMatrix();
     }
   }
 }

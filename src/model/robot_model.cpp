@@ -124,6 +124,23 @@ class RobotModelBuilder {
   }
 
  private:
+  // Snaps a rotation whose columns are signed unit axes (to 1e-12) to exactly that, and records it.
+  static void classifyOriginRotation(Link& link) {
+    const Eigen::Matrix3d r = link.joint_origin.linear();
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Index axis = 0;
+      const double largest = r.col(c).cwiseAbs().maxCoeff(&axis);
+      if (std::abs(largest - 1.0) > 1e-12 || r.col(c).squaredNorm() - largest * largest > 1e-24) return;
+      link.origin_axis[static_cast<std::size_t>(c)] = static_cast<int>(axis);
+      link.origin_sign[static_cast<std::size_t>(c)] = r(axis, c) > 0.0 ? 1.0 : -1.0;
+    }
+    Eigen::Matrix3d exact = Eigen::Matrix3d::Zero();
+    for (int c = 0; c < 3; ++c) exact(link.origin_axis[static_cast<std::size_t>(c)], c) = link.origin_sign[static_cast<std::size_t>(c)];
+    if (std::abs(exact.determinant() - 1.0) > 1e-12) return;
+    link.joint_origin.linear() = exact;
+    link.origin_is_permutation = true;
+  }
+
   void addLink(const urdf::Link& link, int parent, const urdf::Joint* joint) {
     if (static_cast<int>(model_.links_.size()) >= RobotModel::kMaxLinks)
       throw InputError(source_, "robot", "has more than " + std::to_string(RobotModel::kMaxLinks) + " links");
@@ -132,6 +149,7 @@ class RobotModelBuilder {
     out.parent = parent;
     if (joint != nullptr) {
       out.joint_origin = toPose(joint->parent_to_joint_origin_transform);
+      classifyOriginRotation(out);
       const std::string where = "joint '" + joint->name + "'";
       switch (joint->type) {
         case urdf::Joint::FIXED:

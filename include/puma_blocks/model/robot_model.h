@@ -31,6 +31,12 @@ struct Link {
   Pose joint_origin = Pose::Identity(); ///< parent link frame -> joint frame (URDF joint origin)
   int joint = -1;                       ///< index 0..5 of the actuated joint moving this link; -1 if fixed
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< joint axis in the joint frame (unit)
+  /// Whether joint_origin's rotation is a signed axis permutation (to within 1e-12: DH twists of 0 and
+  /// +/-pi/2, as all of the Puma's): its column c is then origin_sign[c] times unit axis origin_axis[c], and
+  /// forward kinematics permutes columns instead of multiplying matrices.
+  bool origin_is_permutation = false;
+  std::array<int, 3> origin_axis{0, 1, 2};         ///< see origin_is_permutation
+  std::array<double, 3> origin_sign{1.0, 1.0, 1.0};  ///< see origin_is_permutation
   std::vector<Geometry> collisions;
   std::vector<Geometry> visuals;
 };
