@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "test_collision_support.h"
@@ -109,6 +110,40 @@ TEST(SafeMotionFraction, EveryStateUpToTheFractionIsValid) {
         }
       }
       EXPECT_GT(useful, 100);
+    }
+  }
+}
+
+// The bound depends on |dq| only, so it holds backwards too (the motion validator bounds from the middle of an
+// interval both ways); and with `enough` it is min(bound, enough): the pairs it stops refining cannot matter.
+TEST(SafeMotionFraction, HoldsBothWaysAndEnoughCapsItExactly) {
+  for (const double padding : {0.0, 0.0025}) {
+    for (const bool holding : {false, true}) {
+      SCOPED_TRACE(testing::Message() << "padding " << padding << (holding ? ", holding" : ""));
+      const CollisionChecker c = checker(padding, holding);
+      std::mt19937_64 rng(41);
+      int tested = 0, capped = 0;
+      while (tested < 300) {
+        const JointVector q = test::randomConfiguration(*puma(), rng);
+        const JointVector dq = stepOfSweep(c, std::uniform_real_distribution<double>(0.05, 1.0)(rng), rng);
+        if (!c.isValid(q)) continue;
+        ++tested;
+        const double f = c.safeMotionFraction(q, dq);
+        EXPECT_EQ(c.safeMotionFraction(q, dq, 0.0), 0.0);
+        for (const double enough : {0.5 * f, 2.0 * f, 0.01, 1.0}) {
+          if (!(enough > 0.0) || !std::isfinite(enough)) continue;
+          const double e = c.safeMotionFraction(q, dq, enough);
+          EXPECT_NEAR(e, std::min(f, enough), 1e-12 * std::max(1.0, enough)) << "f = " << f << ", enough " << enough;
+          capped += e < f;
+        }
+        const double end = std::min(f, 1.0);
+        for (int i = 1; i <= 20 && f > 0.0; ++i) {
+          JointVector x = q;
+          for (std::size_t j = 0; j < kDof; ++j) x[j] -= dq[j] * end * i / 20.0;
+          ASSERT_TRUE(c.isValid(x)) << "f = " << f << " at step -" << i;
+        }
+      }
+      EXPECT_GT(capped, 100);
     }
   }
 }

@@ -254,8 +254,9 @@ struct CollisionChecker::Impl {
   // The smallest of gap / rate over the checked pairs (less a margin), 0 if any gap is not positive: the
   // shared core of safeDisplacement and safeMotionFraction. `worldRate(i)` bounds how fast moving shape i
   // approaches a fixed object, `selfRate(k)` how fast self pair k closes, per unit of the returned measure.
+  // `cap`: a result this large is as good as any larger one (pairs that cannot lower it are not refined).
   template <typename WorldRate, typename SelfRate>
-  double safeBound(const Scratch& s, WorldRate&& worldRate, SelfRate&& selfRate) const;
+  double safeBound(const Scratch& s, WorldRate&& worldRate, SelfRate&& selfRate, double cap) const;
   // Lower bound on self pair k's gap (padding included), from its cover balls and exact shapes.
   // `enough`: a gap at least this large is as good as any larger one to the caller (skips the exact part).
   double selfGap(const Scratch& s, const Eigen::Vector3d* centre, std::size_t k, double enough) const;
@@ -462,7 +463,8 @@ double CollisionChecker::Impl::selfGap(const Scratch& s, const Eigen::Vector3d* 
 }
 
 template <typename WorldRate, typename SelfRate>
-double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate, SelfRate&& selfRate) const {
+double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate, SelfRate&& selfRate,
+                                         double cap) const {
   // Ball centres are points of their shapes: they move no faster than the shapes, and a ball keeps holding its
   // piece about its moved centre. A gap g closing at rate r stays open for g / r.
   std::array<Eigen::Vector3d, kMaxBalls> centre;
@@ -470,7 +472,7 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
     const Pose& link = s.links.pose[static_cast<std::size_t>(m.frame)];
     for (std::size_t k = m.ball_begin; k < m.ball_end; ++k) centre[k] = link * balls[k].centre;
   }
-  double best = std::numeric_limits<double>::infinity();
+  double best = cap;
   const auto consider = [&](double gap, double rate) {
     if (gap <= kDisplacementMargin) return false;  // touching, or the bound cannot tell
     if (rate > 0.0) best = std::min(best, (gap - kDisplacementMargin) / rate);
@@ -590,12 +592,13 @@ double CollisionChecker::safeDisplacement(const JointVector& q) const {
   Scratch s;
   impl_->prepare(q, s);
   // Any point moves at most D: a shape approaches the world by D, a self pair closes by 2 D.
-  return impl_->safeBound(s, [](std::size_t) { return 1.0; }, [](std::size_t) { return 2.0; });
+  return impl_->safeBound(
+      s, [](std::size_t) { return 1.0; }, [](std::size_t) { return 2.0; }, std::numeric_limits<double>::infinity());
 }
 
-double CollisionChecker::safeMotionFraction(const JointVector& q, const JointVector& dq) const {
+double CollisionChecker::safeMotionFraction(const JointVector& q, const JointVector& dq, double enough) const {
   const Impl& m = *impl_;
-  if (!m.static_collisions.empty() || !finite(q) || !finite(dq)) return 0.0;
+  if (!m.static_collisions.empty() || !finite(q) || !finite(dq) || !(enough > 0.0)) return 0.0;
   Scratch s;
   m.prepare(q, s);
   const auto rate = [&](const std::array<double, kDof>& reach) {
@@ -605,7 +608,7 @@ double CollisionChecker::safeMotionFraction(const JointVector& q, const JointVec
   };
   return m.safeBound(
       s, [&](std::size_t i) { return rate(m.moving[i].reach); },
-      [&](std::size_t k) { return rate(m.self_motion[k].reach); });
+      [&](std::size_t k) { return rate(m.self_motion[k].reach); }, enough);
 }
 
 CollisionReport CollisionChecker::report(const JointVector& q) const {

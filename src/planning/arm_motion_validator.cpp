@@ -66,6 +66,48 @@ unsigned int ArmMotionValidator::firstInvalid(const ob::State* s1, const ob::Sta
   return result;
 }
 
+bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::State* s2, unsigned int n) const {
+  const JointVector a = toJointVector(s1), b = toJointVector(s2);
+  JointVector motion{};
+  for (std::size_t j = 0; j < kDof; ++j) motion[j] = b[j] - a[j];
+  // Depth-first bisection of the unknown states 1 .. n-1. A bound at the middle state m of an interval holds on
+  // both sides of m (it depends on |dq| only), so one query can clear the whole interval; `enough` tells the
+  // checker how much would, which lets it skip the pairs that cannot matter. Each split leaves one interval on
+  // the stack per level: log2(n) + 1 entries at most.
+  struct Interval {
+    unsigned int lo, hi;
+  };
+  std::array<Interval, 40> stack;
+  std::size_t top = 0;
+  stack[top++] = Interval{1, n - 1};
+  ob::State* probe = si_->allocState();
+  bool valid = true;
+  while (valid && top > 0) {
+    const Interval v = stack[--top];
+    const unsigned int m = v.lo + (v.hi - v.lo) / 2;
+    const unsigned int reach = std::max(m - v.lo, v.hi - m);
+    unsigned int k = 0;
+    if (reach >= kBoundFrom) {
+      JointVector q{};
+      const double t = static_cast<double>(m) / n;
+      for (std::size_t j = 0; j < kDof; ++j) q[j] = a[j] + t * motion[j];
+      displacement_queries_.fetch_add(1, std::memory_order_relaxed);
+      const double f = checker_->safeMotionFraction(q, motion, static_cast<double>(reach) / n);
+      k = static_cast<unsigned int>(std::min(std::floor(f * n), static_cast<double>(reach)));
+    }
+    if (k == 0) {
+      valid = validAt(s1, s2, static_cast<double>(m) / n, probe);
+    } else {
+      const unsigned int left = std::min(k, m - v.lo), right = std::min(k, v.hi - m);
+      skipped_.fetch_add(left + right + 1, std::memory_order_relaxed);
+    }
+    if (m - v.lo > k) stack[top++] = Interval{v.lo, m - k - 1};
+    if (v.hi - m > k) stack[top++] = Interval{m + k + 1, v.hi};
+  }
+  si_->freeState(probe);
+  return valid;
+}
+
 bool ArmMotionValidator::validAt(const ob::State* s1, const ob::State* s2, double t, ob::State* probe) const {
   si_->getStateSpace()->interpolate(s1, s2, t, probe);
   return si_->isValid(probe);
@@ -102,7 +144,7 @@ bool ArmMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) c
   const JointVector a = toJointVector(s1), b = toJointVector(s2);
   const unsigned int n = stepCount(a, b);
   if (n < 2) return true;
-  if (checker_) return !collidesAtCoarseProbes(s1, s2, n) && firstInvalid(s1, s2, n, false) > n;
+  if (checker_) return !collidesAtCoarseProbes(s1, s2, n) && intermediateStatesValid(s1, s2, n);
   // Bisection order: check the midpoint of the largest unchecked interval first.
   ob::State* probe = si_->allocState();
   std::queue<std::pair<unsigned int, unsigned int>> intervals;

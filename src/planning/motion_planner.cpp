@@ -159,6 +159,7 @@ PlanResult planMotion(std::shared_ptr<const CollisionChecker> checker, const Joi
   }
   result.validity_checks = setup.validity->checks();
   result.motion_checks = motion->motionChecks();
+  result.displacement_queries = motion->displacementQueries();
   return result;
 }
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -121,14 +122,17 @@ class CollisionChecker {
   /// pair bounds that pair (both sides move). 0 when q is invalid, not finite, or the bound cannot tell.
   /// Pairs not checked (self-collision matrix, allowed contacts) do not count. Thread safe; no heap allocation.
   double safeDisplacement(const JointVector& q) const;
-  /// For the straight joint motion q + s * dq (s >= 0): a fraction S such that every configuration with
-  /// 0 <= s <= S is valid as isValid() judges it (padding included); +infinity when nothing moves toward
-  /// anything checked; 0 when q is invalid, not finite, or the bound cannot tell. Sharper than
+  /// For the straight joint motion q + s * dq: a fraction S such that every configuration with
+  /// -S <= s <= S is valid as isValid() judges it (padding included; the bound depends on |dq| only, so it holds
+  /// both ways); +infinity when nothing moves toward anything checked; 0 when q is invalid, not finite, or the
+  /// bound cannot tell. `enough`: a bound this large is all the caller needs; the result is then min(S, enough),
+  /// found faster (pairs that cannot bring it below `enough` are not refined). Sharper than
   /// safeDisplacement() for a given motion: each shape's speed is bounded by its own joint reach (a link is
   /// moved only by the joints before it), and a self pair closes only as fast as the joints that move one of
   /// the two shapes relative to the other (wrist links barely approach each other while the shoulder turns).
   /// The motion validator's conservative advancement uses it. Thread safe; no heap allocation.
-  double safeMotionFraction(const JointVector& q, const JointVector& dq) const;
+  double safeMotionFraction(const JointVector& q, const JointVector& dq,
+                            double enough = std::numeric_limits<double>::infinity()) const;
   /// Everything about one configuration: every colliding pair (one entry per pair of objects), clearance,
   /// limits. When the arm touches the world the nearest pair is its first world collision. Allocates.
   CollisionReport report(const JointVector& q) const;

@@ -24,10 +24,13 @@ namespace puma_blocks {
 ///
 /// Built with only the reach bounds, every state is checked with the state validity checker, in bisection order
 /// (a blocked motion is usually rejected after few checks). Built with the collision checker, the validator
-/// uses conservative advancement on the same n states: walking from s1, at a state q with
-/// f = CollisionChecker::safeMotionFraction(q, s2 - s1), the next floor(f * n) states are provably free and
-/// skipped; otherwise the next state is checked exactly. The answer is the same as
-/// checking all n states (never accepting more), with far fewer checks on long free motions.
+/// uses conservative advancement on the same n states: a few exact checks spread over the motion first (most
+/// motions a tree search tries collide, mid-way), then a depth-first bisection of the states still unknown, where
+/// at the middle state m of an interval f = CollisionChecker::safeMotionFraction(q_m, s2 - s1) proves the
+/// floor(f * n) states on either side of m free (the bound holds both ways), and a state the bound cannot clear
+/// is checked exactly. checkMotion(s1, s2, last_valid), which needs the first invalid state, walks from s1
+/// instead. Either way the answer is the same as checking all n states (never accepting more), with far fewer
+/// checks on long free motions.
 /// Thread safe (counters are atomic).
 class ArmMotionValidator : public ompl::base::MotionValidator {
  public:
@@ -58,6 +61,11 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   // invalid state, or n + 1 when all are valid. `check_last` false: state n is known valid.
   unsigned int firstInvalid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n,
                             bool check_last) const;
+  // Whether states 1 .. n-1 of s1 -> s2 are all valid (conservative advancement, bisection order).
+  bool intermediateStatesValid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
+  // Intervals reaching fewer states than this from their middle are checked state by state (a bound costs
+  // about two exact checks).
+  static constexpr unsigned int kBoundFrom = 2;
   // The state at fraction t of s1 -> s2, written into `probe`, checked.
   bool validAt(const ompl::base::State* s1, const ompl::base::State* s2, double t, ompl::base::State* probe) const;
   // True when one of a few exact checks spread over the motion's n states (not its ends) finds a collision.

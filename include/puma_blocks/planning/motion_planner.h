@@ -35,6 +35,7 @@ struct PlanResult {
   std::vector<JointVector> dense;      ///< waypoints interpolated at the checking resolution
   std::uint64_t validity_checks = 0;
   std::uint64_t motion_checks = 0;
+  std::uint64_t displacement_queries = 0;  ///< conservative-advancement bounds the motion checks computed
 
   bool solved() const { return status == Status::Exact; }
 };
