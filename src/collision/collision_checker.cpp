@@ -467,11 +467,16 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
                                          double cap) const {
   // Ball centres are points of their shapes: they move no faster than the shapes, and a ball keeps holding its
   // piece about its moved centre. A gap g closing at rate r stays open for g / r.
+  // Ball centres are placed per shape on first need: most shapes are cleared by their box tests alone.
   std::array<Eigen::Vector3d, kMaxBalls> centre;
-  for (const MovingShape& m : moving) {
+  std::uint64_t has_centres = 0;
+  const auto placeBalls = [&](std::size_t i) {
+    if (has_centres & (std::uint64_t{1} << i)) return;
+    has_centres |= std::uint64_t{1} << i;
+    const MovingShape& m = moving[i];
     const Pose& link = s.links.pose[static_cast<std::size_t>(m.frame)];
     for (std::size_t k = m.ball_begin; k < m.ball_end; ++k) centre[k] = link * balls[k].centre;
-  }
+  };
   double best = cap;
   const auto consider = [&](double gap, double rate) {
     if (gap <= kDisplacementMargin) return false;  // touching, or the bound cannot tell
@@ -492,6 +497,7 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
     for (std::size_t w = world_range[i]; w < world_range[i + 1]; ++w) {
       const std::size_t b = world_pairs[w].b;
       if (settled(std::sqrt(world_bounds[b].squaredDistance(s.centre[i])) - m.cover, rate)) continue;
+      placeBalls(i);
       for (std::size_t k = m.ball_begin; k < m.ball_end; ++k) {
         const double r = balls[k].radius;
         if (settled(std::sqrt(world_bounds[b].squaredDistance(centre[k])) - r, rate)) continue;
@@ -504,6 +510,8 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
     const double rate = selfRate(k);
     if (settled((s.centre[p.a] - s.centre[p.b]).norm() - moving[p.a].cover - moving[p.b].padded_cover, rate)) continue;
     const double enough = rate > 0.0 ? best * rate + kDisplacementMargin : std::numeric_limits<double>::infinity();
+    placeBalls(p.a);
+    placeBalls(p.b);
     if (!consider(selfGap(s, centre.data(), k, std::max(enough, 2.0 * kDisplacementMargin)), rate)) return 0.0;
   }
   return best;

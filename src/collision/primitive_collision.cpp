@@ -104,24 +104,32 @@ Primitive inflated(const Primitive& p, double margin) {
 
 void place(const Primitive& p, const Pose& pose, PlacedPrimitive& out) {
   out.type = p.type;
-  // The same conversions GJKInitializer<...>::createGJKObject performs, into our storage instead of `new`.
+  // What GJKInitializer<...>::createGJKObject does (FCL's shapeToGJK for the pose, then the half sizes as
+  // boxToGJK / cylToGJK / sphereToGJK set them), into our storage instead of `new`. shapeToGJK reads only the
+  // transform, so one shape object serves every call: building and destroying an FCL shape here (its
+  // destructor is a call into libfcl) cost more than the conversion itself.
+  static const fcl::Sphered pose_only(1.0);
   fcl::Transform3d tf;
   tf.linear() = pose.linear();
   tf.translation() = pose.translation();
   switch (p.type) {
     case Geometry::Type::Box: {
-      const fcl::Boxd shape(p.size.x(), p.size.y(), p.size.z());
-      fcl::detail::boxToGJK(shape, tf, ::new (out.storage) ccd_box_t);
+      auto* box = ::new (out.storage) ccd_box_t;
+      fcl::detail::shapeToGJK(pose_only, tf, box);
+      for (int k = 0; k < 3; ++k) box->dim[k] = p.size[k] / 2.0;
       break;
     }
     case Geometry::Type::Cylinder: {
-      const fcl::Cylinderd shape(p.size.x(), p.size.y());
-      fcl::detail::cylToGJK(shape, tf, ::new (out.storage) ccd_cyl_t);
+      auto* cyl = ::new (out.storage) ccd_cyl_t;
+      fcl::detail::shapeToGJK(pose_only, tf, cyl);
+      cyl->radius = p.size.x();
+      cyl->height = p.size.y() / 2.0;
       break;
     }
     case Geometry::Type::Sphere: {
-      const fcl::Sphered shape(p.size.x());
-      fcl::detail::sphereToGJK(shape, tf, ::new (out.storage) ccd_sphere_t);
+      auto* sphere = ::new (out.storage) ccd_sphere_t;
+      fcl::detail::shapeToGJK(pose_only, tf, sphere);
+      sphere->radius = p.size.x();
       break;
     }
   }
