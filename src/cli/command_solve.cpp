@@ -37,10 +37,11 @@ void printSummary(const TaskResult& r, const TaskOptions& o) {
   std::printf("planning time %.1f ms (grasps %.1f ms), trajectory %.2f s, minimum clearance %.1f mm\n",
               r.timing.planning_s * 1e3, r.timing.grasps_s * 1e3, r.trajectory.duration(), r.min_clearance * 1e3);
   std::printf("wall time %.1f ms: strategy %.2f, grasps %.1f (scenes %.1f, IK %.1f, straight segments %.1f), "
-              "planning %.1f, timing %.1f, re-check %.1f (%llu states)\n",
+              "planning %.1f, timing %.1f, re-check %.1f (%llu bounds, %llu states)\n",
               r.timing.total_s * 1e3, r.timing.strategy_s * 1e3, r.timing.grasps_s * 1e3, r.timing.scenes_s * 1e3,
               r.timing.ik_s * 1e3, r.timing.tool_lines_s * 1e3, r.timing.planning_s * 1e3, r.timing.timing_s * 1e3,
-              r.timing.check_s * 1e3, static_cast<unsigned long long>(r.checked_states));
+              r.timing.check_s * 1e3, static_cast<unsigned long long>(r.recheck_bounds),
+              static_cast<unsigned long long>(r.checked_states));
 }
 
 // The outermost folder of `dir` that does not exist yet ("" when `dir` exists).

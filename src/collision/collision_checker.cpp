@@ -249,7 +249,9 @@ struct CollisionChecker::Impl {
 
   // Smallest distance from the shapes the joints move to the world, with the pair realising it. Fixed links
   // (the pedestal) are left out: their distance is a constant no motion changes.
-  double nearestWorld(Scratch& s, std::string* robot_name, std::string* world_name) const;
+  // `at_most`: the result is min(distance, at_most); pairs that cannot come below it are skipped.
+  double nearestWorld(Scratch& s, std::string* robot_name, std::string* world_name,
+                      double at_most = std::numeric_limits<double>::infinity()) const;
 
   // The smallest of gap / rate over the checked pairs (less a margin), 0 if any gap is not positive: the
   // shared core of safeDisplacement and safeMotionFraction. `worldRate(i)` bounds how fast moving shape i
@@ -517,12 +519,13 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
   return best;
 }
 
-double CollisionChecker::Impl::nearestWorld(Scratch& s, std::string* robot_name, std::string* world_name) const {
+double CollisionChecker::Impl::nearestWorld(Scratch& s, std::string* robot_name, std::string* world_name,
+                                            double at_most) const {
   // Lower bound of a pair's distance: its bounding sphere to the world box.
   const auto lowerBound = [&](const ShapePair& p) {
     return std::max(0.0, std::sqrt(world_bounds[p.b].squaredDistance(s.centre[p.a])) - moving[p.a].radius);
   };
-  double best = std::numeric_limits<double>::infinity();
+  double best = at_most;
   const ShapePair* best_pair = nullptr;
   const auto consider = [&](const ShapePair& p) {
     if (lowerBound(p) >= best) return;
@@ -587,12 +590,16 @@ bool CollisionChecker::isValid(const JointVector& q) const {
 }
 
 double CollisionChecker::clearance(const JointVector& q) const {
+  return clearance(q, std::numeric_limits<double>::infinity());
+}
+
+double CollisionChecker::clearance(const JointVector& q, double at_most) const {
   if (!finite(q)) return 0.0;
   Scratch s;
   impl_->prepare(q, s);
   bool hit = !impl_->static_collisions.empty();
   if (!hit) impl_->forEachNarrowPhase(s, [&hit](bool, const ShapePair&, bool h) { return hit = h; });
-  return hit ? 0.0 : impl_->nearestWorld(s, nullptr, nullptr);
+  return hit ? 0.0 : impl_->nearestWorld(s, nullptr, nullptr, at_most);
 }
 
 double CollisionChecker::safeDisplacement(const JointVector& q) const {

@@ -69,6 +69,7 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
   j["final"] = {{"blocks", blocks}};
   j["min_clearance_m"] = r.min_clearance;
   j["checked_states"] = r.checked_states;
+  j["recheck_bounds"] = r.recheck_bounds;
   j["trajectory"] = trajectoryJson(robot, r);
   j["timing"] = {{"total_s", r.timing.total_s},     {"planning_s", r.timing.planning_s},
                  {"strategy_s", r.timing.strategy_s}, {"grasps_s", r.timing.grasps_s},

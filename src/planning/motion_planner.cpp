@@ -154,7 +154,7 @@ PlanResult planMotion(std::shared_ptr<const CollisionChecker> checker, const Joi
     }
     fillStates(path, result.waypoints);
     result.path_length = pathLength(result.waypoints);
-    for (std::size_t i = 1; i < result.waypoints.size(); ++i)
+    for (std::size_t i = 1; options.interpolate && i < result.waypoints.size(); ++i)
       interpolateSegment(*motion, result.waypoints[i - 1], result.waypoints[i], result.dense, i == 1);
   }
   result.validity_checks = setup.validity->checks();

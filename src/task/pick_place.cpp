@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <deque>
+#include <optional>
 #include <sstream>
 
 #include "puma_blocks/planning/seed_sequence.h"
@@ -73,30 +75,54 @@ struct CheckedGrasp {
   ToolLine line;
 };
 
-// `reachable` tells whether inverse kinematics found any pose at all, so that a failure can say whether the spot
-// is out of the arm's reach or every way to it is blocked.
-std::vector<CheckedGrasp> checkedGrasps(const TaskContext& c, const Eigen::Vector3d& centre, const JointVector& near,
-                                        const CollisionChecker& above_scene, const CollisionChecker& down_scene,
-                                        const CollisionChecker& up_scene, bool& reachable, MovePlan& times) {
-  std::vector<CheckedGrasp> out;
-  const double step = c.options->plan.max_step;
-  const Clock::time_point t0 = Clock::now();
-  const std::vector<TopDownGrasp> candidates =
-      topDownGrasps(*c.robot, c.base, centre, c.options->approach_height, c.options->yaw_count, near);
-  times.ik_s += secondsSince(t0);
-  const Clock::time_point t1 = Clock::now();
-  reachable = !candidates.empty();
-  for (const TopDownGrasp& g : candidates) {
-    if (!above_scene.isValid(g.q_above)) continue;
-    std::optional<ToolLine> line = approachLine(*c.robot, g);
-    if (!line || !down_scene.isValid(line->qTo()) || !up_scene.isValid(line->qTo())) continue;
-    if (!line->valid(down_scene, step) || !line->reversed().valid(up_scene, step)) continue;
-    out.push_back(CheckedGrasp{g, *line});
-    if (static_cast<int>(out.size()) >= c.options->max_candidates) break;
+// The grasps of one spot, their approach lines checked on demand, in the candidates' order: most moves use the
+// first free one, and checking a line (inverse kinematics and collision checks all along it, on both scenes it
+// is used in, going down and coming up) costs more than planning a short transfer.
+class GraspSearch {
+ public:
+  GraspSearch(const TaskContext& c, const Eigen::Vector3d& centre, const JointVector& near,
+              const CollisionChecker& above_scene, const CollisionChecker& down_scene,
+              const CollisionChecker& up_scene, MovePlan& times)
+      : c_(c), above_(above_scene), down_(down_scene), up_(up_scene), times_(times) {
+    const Clock::time_point t0 = Clock::now();
+    candidates_ = topDownGrasps(*c.robot, c.base, centre, c.options->approach_height, c.options->yaw_count, near);
+    times_.ik_s += secondsSince(t0);
+    times_.grasps_s += secondsSince(t0);
   }
-  times.tool_lines_s += secondsSince(t1);
-  return out;
-}
+
+  /// Whether inverse kinematics found any pose at all: a failure then says the spot is blocked, not out of reach.
+  bool reachable() const { return !candidates_.empty(); }
+
+  /// The i-th grasp whose approach is free (at most max_candidates of them), or null.
+  const CheckedGrasp* at(std::size_t i) {
+    const Clock::time_point t0 = Clock::now();
+    while (found_.size() <= i && next_ < candidates_.size() &&
+           static_cast<int>(found_.size()) < c_.options->max_candidates) {
+      const TopDownGrasp& g = candidates_[next_++];
+      if (std::optional<ToolLine> line = checkedLine(g)) found_.push_back(CheckedGrasp{g, *line});
+    }
+    times_.tool_lines_s += secondsSince(t0);
+    times_.grasps_s += secondsSince(t0);
+    return i < found_.size() ? &found_[i] : nullptr;
+  }
+
+ private:
+  std::optional<ToolLine> checkedLine(const TopDownGrasp& g) const {
+    const double step = c_.options->plan.max_step;
+    if (!above_.isValid(g.q_above)) return std::nullopt;
+    std::optional<ToolLine> line = approachLine(*c_.robot, g);
+    if (!line || !down_.isValid(line->qTo()) || !up_.isValid(line->qTo())) return std::nullopt;
+    if (!line->valid(down_, step) || !line->reversed().valid(up_, step)) return std::nullopt;
+    return line;
+  }
+
+  const TaskContext& c_;
+  const CollisionChecker &above_, &down_, &up_;
+  MovePlan& times_;
+  std::vector<TopDownGrasp> candidates_;
+  std::size_t next_ = 0;
+  std::deque<CheckedGrasp> found_;  // a deque: at() hands out pointers that later calls must not move
+};
 
 }  // namespace
 
@@ -118,6 +144,7 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   m.checker = makeChecker(context, world);
   PlanOptions plan = context.options->plan;
   plan.seed = deriveSeed(context.options->plan.seed, context.motions_planned++);
+  plan.interpolate = false;  // the timing and the re-check work on the waypoints and the timed trajectory
   // The planner checks states max_step of motion apart, so between two of them a point comes at most
   // max_step / 2 closer to anything than it is at the nearer one: planned with that padding, the path is free
   // on the unpadded scene everywhere in between (the final re-check's scene, m.checker).
@@ -131,7 +158,7 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   m.record.message = r.message;
   if (ok) {
     m.segments = polylineSegments(r.waypoints, kind, move);
-    m.waypoints = r.dense;
+    m.waypoints = r.waypoints;
   }
   return m;
 }
@@ -158,21 +185,20 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
   const auto free_planning = makeChecker(c, world, transferPadding(c));
   const auto carry_planning = makeChecker(c, held, transferPadding(c));
   plan.scenes_s = secondsSince(t0);
+  plan.grasps_s = plan.scenes_s;  // the grasp searches below add theirs, including grasps checked later
 
-  bool pick_reachable = false, place_reachable = false;
-  const std::vector<CheckedGrasp> picks =
-      checkedGrasps(c, from, q, *free_planning, *descend_scene, *lift_scene, pick_reachable, plan);
-  std::vector<CheckedGrasp> places;
-  if (!picks.empty())
-    places = checkedGrasps(c, move.to, picks.front().grasp.q_above, *carry_planning, *lower_scene, *retreat_scene,
-                           place_reachable, plan);
-  plan.grasps_s = secondsSince(t0);
-  if (picks.empty() || places.empty()) {
-    const bool pick = picks.empty();
+  GraspSearch picks(c, from, q, *free_planning, *descend_scene, *lift_scene, plan);
+  const CheckedGrasp* first_pick = picks.at(0);
+  std::optional<GraspSearch> places;
+  if (first_pick)
+    places.emplace(c, move.to, first_pick->grasp.q_above, *carry_planning, *lower_scene, *retreat_scene, plan);
+  const CheckedGrasp* first_place = places ? places->at(0) : nullptr;
+  if (!first_pick || !first_place) {
+    const bool pick = !first_pick;
     const std::string what = pick ? "grasp of '" + name + "' at " + formatPoint(from)
                                   : "placement of '" + name + "' at " + formatPoint(move.to);
     // Out of reach and blocked are different faults for the user (move the block, or clear the obstacle).
-    plan.failure = (pick ? pick_reachable : place_reachable)
+    plan.failure = (pick ? picks.reachable() : places->reachable())
                        ? "no collision-free top-down " + what + ": every inverse-kinematics solution collides"
                        : "no top-down " + what + ": out of the arm's reach (no inverse-kinematics solution within "
                          "the joint limits for the tool pointing down " +
@@ -182,7 +208,8 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
   }
 
   std::string last_failure;
-  for (const CheckedGrasp& pick : picks) {
+  for (std::size_t i = 0; const CheckedGrasp* next_pick = picks.at(i); ++i) {
+    const CheckedGrasp& pick = *next_pick;
     bool ok = false;
     PlannedMotion to_pick = planTransfer(c, world, q, pick.grasp.q_above, "transfer-to-pick", move.index, ok);
     plan.planning_s += to_pick.record.planning_time_s;
@@ -192,7 +219,8 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
       plan.motions = {to_pick};
       continue;
     }
-    for (const CheckedGrasp& place : places) {
+    for (std::size_t k = 0; const CheckedGrasp* next_place = places->at(k); ++k) {
+      const CheckedGrasp& place = *next_place;
       PlannedMotion carry = planTransfer(c, held, pick.grasp.q_above, place.grasp.q_above, "transfer-to-place",
                                          move.index, ok);
       plan.planning_s += carry.record.planning_time_s;

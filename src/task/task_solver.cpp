@@ -13,6 +13,7 @@
 #include "puma_blocks/task/pick_place.h"
 #include "puma_blocks/task/stacks.h"
 #include "puma_blocks/task/table_spots.h"
+#include "puma_blocks/task/trajectory_recheck.h"
 
 namespace puma_blocks {
 
@@ -260,7 +261,7 @@ TaskResult TaskRun::run() {
   if (ok && result_.failure.empty()) checkGoal();
   result_.solved = ok && result_.failure.empty();
   result_.timing.total_s = secondsSince(t0);
-  return result_;
+  return std::move(result_);
 }
 
 void TaskRun::timeAndCheck() {
@@ -319,37 +320,23 @@ void TaskRun::reportCheckFailure(std::size_t motion, double t, const JointVector
 }
 
 bool TaskRun::checkTrajectory() {
-  // Every motion re-checked on its own scene, along the timed trajectory, finer than the planner checked it.
-  constexpr double kCheckPeriod = 0.01;  // s between trajectory evaluations; straight joint steps in between
+  // Every motion re-checked on its own scene, along the timed trajectory: continuously where distance bounds
+  // vouch for it, state by state finer than the planner checked where they cannot.
+  RecheckOptions recheck;
+  recheck.check_step = options_.check_step;
+  recheck.acceleration = options_.limits.accelerationLimits();
   double min_clearance = std::numeric_limits<double>::infinity();
   bool valid = true;
   for (std::size_t index = 0; index < motions_.size(); ++index) {
     const PlannedMotion& m = motions_[index];
-    const CollisionChecker& checker = *m.checker;
-    const double t0 = m.record.t_start, t1 = m.record.t_end;
-    JointVector previous = result_.trajectory.at(t0).q;
-    const int steps = std::max(1, static_cast<int>(std::ceil((t1 - t0) / kCheckPeriod)));
-    for (int i = 1; i <= steps; ++i) {
-      const JointVector q = result_.trajectory.at(t0 + (t1 - t0) * i / steps).q;
-      double sweep = 0.0;
-      for (std::size_t j = 0; j < kDof; ++j) sweep += std::abs(q[j] - previous[j]) * checker.jointReach()[j];
-      const int n = std::max(1, static_cast<int>(std::ceil(sweep / options_.check_step)));
-      for (int k = 1; k <= n; ++k) {
-        JointVector x{};
-        for (std::size_t j = 0; j < kDof; ++j) x[j] = previous[j] + (q[j] - previous[j]) * k / n;
-        ++result_.checked_states;
-        if (!checker.isValid(x)) {
-          if (valid) reportCheckFailure(index, t0 + (t1 - t0) * (i - 1 + static_cast<double>(k) / n) / steps, x);
-          valid = false;
-        }
-      }
-      previous = q;
-    }
+    const RecheckResult r = recheckTrajectory(*m.checker, result_.trajectory, m.record.t_start, m.record.t_end, recheck);
+    result_.checked_states += r.exact_checks;
+    result_.recheck_bounds += r.bounds;
+    if (!r.valid && valid) reportCheckFailure(index, r.t, r.q);
+    valid = valid && r.valid;
     if (m.record.planner == "tool-line") continue;
     // Clearance of the transfers, sampled (distance queries cost far more than collision checks).
-    const std::size_t stride = std::max<std::size_t>(1, m.waypoints.size() / 40);
-    for (std::size_t i = 0; i < m.waypoints.size(); i += stride)
-      min_clearance = std::min(min_clearance, checker.clearance(m.waypoints[i]));
+    min_clearance = sampledClearance(*m.checker, result_.trajectory, m.record.t_start, m.record.t_end, 40, min_clearance);
   }
   result_.min_clearance = std::isfinite(min_clearance) ? min_clearance : 0.0;
   return valid;

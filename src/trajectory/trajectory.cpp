@@ -51,7 +51,9 @@ Trajectory sampleTrajectory(std::shared_ptr<const TimedPath> path, std::vector<T
   if (!path) throw InputError("sampleTrajectory", "path", "expected a timed path");
   Trajectory trajectory;
   trajectory.spans = std::move(spans);
-  for (double t : sampleTimes(path->duration(), trajectory.spans, dt)) trajectory.points.push_back(path->at(t));
+  const std::vector<double> times = sampleTimes(path->duration(), trajectory.spans, dt);
+  trajectory.points.reserve(times.size());
+  for (double t : times) trajectory.points.push_back(path->at(t));
   trajectory.path = std::move(path);
   return trajectory;
 }

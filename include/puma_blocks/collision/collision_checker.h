@@ -115,6 +115,9 @@ class CollisionChecker {
   /// WorldState::allowed_contacts are left out, and so are links no joint moves (the pedestal: a constant);
   /// +infinity when the world is empty. Thread safe; allocation-free.
   double clearance(const JointVector& q) const;
+  /// min(clearance(q), at_most), faster when the clearance is larger (pairs that cannot come below `at_most`
+  /// are not measured): for a running minimum over many configurations.
+  double clearance(const JointVector& q, double at_most) const;
   /// A distance D (metres) such that, if no point of the arm or held block moves more than D from where it is
   /// at q, the configuration stays valid (as isValid() judges it, padding included). A cheap lower bound, not
   /// the clearance: each robot shape is covered by a few balls (a chain along its longest axis) whose distance

@@ -18,6 +18,7 @@ struct PlanOptions {
   std::map<std::string, std::string> params;   ///< OMPL parameter name -> value
   double time_limit = 5.0;                     ///< seconds of planning (simplification not included)
   bool simplify = true;                        ///< shortcut and smooth the path (OMPL PathSimplifier)
+  bool interpolate = true;                     ///< fill PlanResult::dense (callers that need only the waypoints skip it)
   double max_step = 0.005;                     ///< metres any point may move between two checked states
   std::uint64_t seed = 1;                      ///< the run is a function of this seed
 };
@@ -32,7 +33,7 @@ struct PlanResult {
   double path_length = 0.0;            ///< joint-space length (rad) of `waypoints`
   double solution_difference = 0.0;    ///< approximate solutions: distance left to the goal (rad)
   std::vector<JointVector> waypoints;  ///< the (simplified) path, start and goal included
-  std::vector<JointVector> dense;      ///< waypoints interpolated at the checking resolution
+  std::vector<JointVector> dense;      ///< waypoints interpolated at the checking resolution (PlanOptions::interpolate)
   std::uint64_t validity_checks = 0;
   std::uint64_t motion_checks = 0;
   std::uint64_t displacement_queries = 0;  ///< conservative-advancement bounds the motion checks computed

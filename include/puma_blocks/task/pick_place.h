@@ -40,7 +40,7 @@ struct PlannedMotion {
   /// copy padded by half the planner's max_step (see planTransfer), so the path clears this scene between the
   /// states the planner checked.
   std::shared_ptr<const CollisionChecker> checker;
-  std::vector<JointVector> waypoints;  ///< for clearance sampling
+  std::vector<JointVector> waypoints;  ///< the path's vertices (a tool line: its two ends)
 };
 
 /// \brief The motions of one move, or why none was found.

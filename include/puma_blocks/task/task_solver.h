@@ -19,6 +19,15 @@
 
 namespace puma_blocks {
 
+/// \brief The timing solve uses: the defaults, with 64 intervals (not 256) to estimate the derivative bounds of
+/// a tool line. Tool lines are a few centimetres long and smooth; on the seed's 5-block task the trajectory
+/// comes out 0.03 % longer, for a quarter of the inverse kinematics the timing evaluates.
+inline TimingOptions taskTiming() {
+  TimingOptions t;
+  t.function_sampling.samples = 64;
+  return t;
+}
+
 /// \brief Settings of a task solve. Plain struct with defaults.
 struct TaskOptions {
   std::string strategy = "optimal";  ///< "optimal", "seed" or "table"
@@ -28,8 +37,8 @@ struct TaskOptions {
   int max_candidates = 4;            ///< pick and place grasps tried per move when a transfer cannot be planned
   bool return_home = true;           ///< end with a transfer back to the start configuration
   KinematicLimits limits;            ///< joint velocity / acceleration limits for timing
-  TimingOptions timing;              ///< sampling period, blending
-  double check_step = 0.0025;        ///< m: resolution of the final re-check of the timed trajectory
+  TimingOptions timing = taskTiming();  ///< sampling period, blending
+  double check_step = 0.0025;        ///< m: resolution of the final re-check where it checks state by state
   /// Called with one line of progress per move (may be empty).
   std::function<void(const std::string&)> progress;
 };
@@ -92,7 +101,8 @@ struct TaskResult {
   std::vector<Eigen::Vector3d> final_positions;  ///< block centres at the end, indexed like Scenario::blocks
   Trajectory trajectory;
   double min_clearance = 0.0;  ///< m, over the transfers (sampled)
-  std::uint64_t checked_states = 0;  ///< states checked by the final re-check
+  std::uint64_t checked_states = 0;  ///< states the final re-check checked one by one
+  std::uint64_t recheck_bounds = 0;  ///< distance bounds by which it proved stretches free (trajectory_recheck.h)
   std::vector<TransferQuery> transfers;  ///< every planned transfer, in order
   TaskTiming timing;
 };
