@@ -115,8 +115,9 @@ TEST(SafeMotionFraction, EveryStateUpToTheFractionIsValid) {
 }
 
 // The bound depends on |dq| only, so it holds backwards too (the motion validator bounds from the middle of an
-// interval both ways); and with `enough` it is min(bound, enough): the pairs it stops refining cannot matter.
-TEST(SafeMotionFraction, HoldsBothWaysAndEnoughCapsItExactly) {
+// interval both ways), and on the whole joint box |x_j - q_j| <= f |dq_j| (the final re-check of a trajectory
+// relies on that); with `enough` it is min(bound, enough): the pairs it stops refining cannot matter.
+TEST(SafeMotionFraction, HoldsOnTheWholeJointBoxAndEnoughCapsItExactly) {
   for (const double padding : {0.0, 0.0025}) {
     for (const bool holding : {false, true}) {
       SCOPED_TRACE(testing::Message() << "padding " << padding << (holding ? ", holding" : ""));
@@ -142,10 +143,34 @@ TEST(SafeMotionFraction, HoldsBothWaysAndEnoughCapsItExactly) {
           for (std::size_t j = 0; j < kDof; ++j) x[j] -= dq[j] * end * i / 20.0;
           ASSERT_TRUE(c.isValid(x)) << "f = " << f << " at step -" << i;
         }
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (int i = 0; i < 20 && f > 0.0; ++i) {
+          JointVector x = q;
+          // Corners of the box half the time (where the sum bound is tight), inside it otherwise.
+          for (std::size_t j = 0; j < kDof; ++j)
+            x[j] += end * std::abs(dq[j]) * (i % 2 ? u(rng) : (u(rng) < 0.0 ? -1.0 : 1.0));
+          ASSERT_TRUE(c.isValid(x)) << "f = " << f << " at box sample " << i;
+        }
       }
       EXPECT_GT(capped, 100);
     }
   }
+}
+
+// A running minimum: clearance(q, at_most) is min(clearance(q), at_most), whichever pairs it skips.
+TEST(Clearance, WithAnUpperLimitIsTheMinimumOfBoth) {
+  const CollisionChecker c = checker(0.0025, true);
+  std::mt19937_64 rng(43);
+  int valid = 0;
+  for (int i = 0; i < 300; ++i) {
+    const JointVector q = test::randomConfiguration(*puma(), rng);
+    const double d = c.clearance(q);
+    valid += d > 0.0;
+    for (const double at_most : {0.0, 0.001, 0.5 * d, d, 2.0 * d, 0.3}) {
+      EXPECT_DOUBLE_EQ(c.clearance(q, at_most), std::min(d, at_most)) << "clearance " << d << ", at most " << at_most;
+    }
+  }
+  EXPECT_GT(valid, 50);
 }
 
 // Close to contact the bound must stay sound: states just outside collision, found by bisection between a

@@ -65,18 +65,35 @@ RecheckResult recheckTrajectory(const CollisionChecker& checker, const Trajector
     double h = 0.0;
     for (int i = a; i < a + w; ++i) h = std::max(h, first[i + 1].t - first[i].t);
     // Twice the limits: the timing meets them to a tolerance, and the term is tiny either way (~1e-4 rad).
-    JointVector box{};
+    JointVector box{}, widen{};
+    for (std::size_t j = 0; j < kDof; ++j) widen[j] = 2.0 * std::abs(options.acceleration[j]) * h * h / 8.0;
     for (int i = a + 1; i <= a + w; ++i)
       for (std::size_t j = 0; j < kDof; ++j) box[j] = std::max(box[j], std::abs(first[i].q[j] - anchor[j]));
-    for (std::size_t j = 0; j < kDof; ++j) box[j] += 2.0 * std::abs(options.acceleration[j]) * h * h / 8.0;
+    for (std::size_t j = 0; j < kDof; ++j) box[j] += widen[j];
     ++result.bounds;
-    if (checker.safeMotionFraction(anchor, box, 1.0) >= 1.0) {
+    const double f = checker.safeMotionFraction(anchor, box, 1.0);
+    if (f >= 1.0) {
       a += w;
       w *= 2;
       continue;
     }
+    // The box scaled by f still holds: the samples (with their bulge) inside it are covered, and the
+    // trajectory up to them. Resume from the last of them with a window of the size that was covered.
+    int reached = a;
+    for (int i = a + 1; i <= a + w; ++i) {
+      bool inside = true;
+      for (std::size_t j = 0; j < kDof && inside; ++j)
+        inside = std::abs(first[i].q[j] - anchor[j]) + widen[j] <= f * box[j];
+      if (!inside) break;
+      reached = i;
+    }
+    if (reached > a) {
+      w = reached - a;
+      a = reached;
+      continue;
+    }
     if (w > 1) {
-      w /= 2;
+      w = 1;
       continue;
     }
     double fraction = 0.0;
