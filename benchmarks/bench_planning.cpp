@@ -58,7 +58,7 @@ void acrossWall(benchmark::State& state, const std::string& planner) {
   PlanOptions options;
   options.planner = planner;
   options.time_limit = 5.0;
-  std::vector<double> times, checks, bounds;
+  std::vector<double> times, checks, bounds, motions;
   double solved = 0.0, length = 0.0;
   std::uint64_t seed = 0;
   for (auto _ : state) {
@@ -68,6 +68,7 @@ void acrossWall(benchmark::State& state, const std::string& planner) {
     times.push_back(r.planning_time * 1e3);
     checks.push_back(static_cast<double>(r.validity_checks));
     bounds.push_back(static_cast<double>(r.displacement_queries));
+    motions.push_back(static_cast<double>(r.motion_checks));
     if (r.solved()) {
       solved += 1.0;
       length += r.path_length;
@@ -77,6 +78,7 @@ void acrossWall(benchmark::State& state, const std::string& planner) {
   state.counters["solved"] = solved / static_cast<double>(times.size());
   state.counters["checks"] = median(checks);
   state.counters["bounds"] = median(bounds);
+  state.counters["motions"] = median(motions);
   state.counters["length_rad"] = solved > 0.0 ? length / solved : 0.0;
 }
 

@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -216,6 +218,29 @@ void BM_Clearance(benchmark::State& state) {
   }
 }
 
+// The conservative-advancement bound the motion validator and the final re-check use, on the free set, along
+// a random joint direction of 0.5 rad (seed 7), with no cap (Arg 0) or capped at 1/16 of the motion (Arg 1, as
+// the validator asks for when little of an interval is left to cover).
+void BM_SafeMotionFraction(benchmark::State& state) {
+  const auto& qs = fixture().free;
+  std::mt19937_64 rng(7);
+  std::vector<JointVector> directions(qs.size());
+  for (JointVector& d : directions) {
+    double norm = 0.0;
+    for (double& v : d) {
+      v = std::normal_distribution<double>(0.0, 1.0)(rng);
+      norm += v * v;
+    }
+    for (double& v : d) v *= 0.5 / std::sqrt(norm);
+  }
+  const double enough = state.range(0) ? 1.0 / 16.0 : std::numeric_limits<double>::infinity();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(fixture().checker->safeMotionFraction(qs[i], directions[i], enough));
+    i = (i + 1) % qs.size();
+  }
+}
+
 // Argument: 0 = the free set, 1 = the colliding set.
 BENCHMARK(BM_IsValid)->ArgName("colliding")->Arg(0)->Arg(1);
 BENCHMARK(BM_BareMprSamePairs)->ArgName("colliding")->Arg(0)->Arg(1);
@@ -224,6 +249,7 @@ BENCHMARK(BM_FclCollideSamePairs)->ArgName("colliding")->Arg(0)->Arg(1);
 BENCHMARK(BM_FclCollideAllPairs)->ArgName("colliding")->Arg(0)->Arg(1);
 BENCHMARK(BM_ForwardKinematics);
 BENCHMARK(BM_Clearance);
+BENCHMARK(BM_SafeMotionFraction)->ArgName("capped")->Arg(0)->Arg(1);
 
 }  // namespace
 

@@ -452,10 +452,16 @@ double CollisionChecker::Impl::selfGap(const Scratch& s, const Eigen::Vector3d* 
   // The narrow phase tests a against b inflated. Two lower bounds of that gap, the larger kept: a's balls to
   // b's padded balls, and b's padded balls to a's exact shape (points of a and ball centres, which are points
   // of b, are all the bound's reasoning moves).
+  // A ball pair whose squared centre distance shows it cannot lower the gap found so far needs no sqrt.
   double ball_gap = std::numeric_limits<double>::infinity();
   for (std::size_t i = a.ball_begin; i < a.ball_end; ++i)
-    for (std::size_t j = b.ball_begin; j < b.ball_end; ++j)
-      ball_gap = std::min(ball_gap, (centre[i] - centre[j]).norm() - balls[i].radius - balls[j].padded_radius);
+    for (std::size_t j = b.ball_begin; j < b.ball_end; ++j) {
+      const double radii = balls[i].radius + balls[j].padded_radius;
+      const double reach = ball_gap + radii;
+      const double d2 = (centre[i] - centre[j]).squaredNorm();
+      if (reach >= 0.0 && d2 >= reach * reach) continue;
+      ball_gap = std::min(ball_gap, std::sqrt(d2) - radii);
+    }
   if (ball_gap >= enough) return ball_gap;
   const Pose to_a = shapePose(s, p.a).inverse();
   double b_to_a = std::numeric_limits<double>::infinity();
@@ -485,9 +491,12 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
     if (rate > 0.0) best = std::min(best, (gap - kDisplacementMargin) / rate);
     return true;
   };
-  // A lower bound of a gap that cannot lower `best` need not be refined.
-  const auto settled = [&](double bound, double rate) {
-    return bound > kDisplacementMargin && (rate <= 0.0 || (bound - kDisplacementMargin) / rate >= best);
+  // A lower bound of a gap that cannot lower `best` need not be refined. The bound is sqrt(d2) - offset: it is
+  // compared squared (a sqrt saved per test; the margin covers the rounding).
+  const auto settled = [&](double d2, double offset, double rate) {
+    const double need = kDisplacementMargin + (rate > 0.0 ? best * rate : 0.0);
+    const double reach = need + offset;
+    return reach < 0.0 || (rate > 0.0 ? d2 >= reach * reach : d2 > reach * reach);
   };
   for (std::size_t i = 0; i < moving.size(); ++i) {
     if (world_range[i] == world_range[i + 1]) continue;
@@ -495,14 +504,14 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
     const double rate = worldRate(i);
     // The union box and each object's box are no farther than the object, and the balls lie within `cover`
     // of the shape's centre: cheap ways to skip a shape, an object, a ball.
-    if (settled(std::sqrt(world_union.squaredDistance(s.centre[i])) - m.cover, rate)) continue;
+    if (settled(world_union.squaredDistance(s.centre[i]), m.cover, rate)) continue;
     for (std::size_t w = world_range[i]; w < world_range[i + 1]; ++w) {
       const std::size_t b = world_pairs[w].b;
-      if (settled(std::sqrt(world_bounds[b].squaredDistance(s.centre[i])) - m.cover, rate)) continue;
+      if (settled(world_bounds[b].squaredDistance(s.centre[i]), m.cover, rate)) continue;
       placeBalls(i);
       for (std::size_t k = m.ball_begin; k < m.ball_end; ++k) {
         const double r = balls[k].radius;
-        if (settled(std::sqrt(world_bounds[b].squaredDistance(centre[k])) - r, rate)) continue;
+        if (settled(world_bounds[b].squaredDistance(centre[k]), r, rate)) continue;
         if (!consider(fixed_world[b].paddedDistance(centre[k]) - r, rate)) return 0.0;
       }
     }
@@ -510,7 +519,8 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
   for (std::size_t k = 0; k < self_pairs.size(); ++k) {
     const ShapePair& p = self_pairs[k];
     const double rate = selfRate(k);
-    if (settled((s.centre[p.a] - s.centre[p.b]).norm() - moving[p.a].cover - moving[p.b].padded_cover, rate)) continue;
+    if (settled((s.centre[p.a] - s.centre[p.b]).squaredNorm(), moving[p.a].cover + moving[p.b].padded_cover, rate))
+      continue;
     const double enough = rate > 0.0 ? best * rate + kDisplacementMargin : std::numeric_limits<double>::infinity();
     placeBalls(p.a);
     placeBalls(p.b);

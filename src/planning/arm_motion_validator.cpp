@@ -10,6 +10,15 @@ namespace ob = ompl::base;
 
 namespace puma_blocks {
 
+namespace {
+
+// Where the coarse probes go, as fractions of the motion: in the order they are checked (coarse to fine), and
+// sorted (the intervals between them).
+constexpr double kProbes[] = {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875};
+constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
+
+}  // namespace
+
 ArmMotionValidator::ArmMotionValidator(const ob::SpaceInformationPtr& si, const std::array<double, kDof>& reach,
                                        double max_step)
     : ob::MotionValidator(si), reach_(reach), max_step_(max_step) {}
@@ -77,9 +86,17 @@ bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::
   struct Interval {
     unsigned int lo, hi;
   };
-  std::array<Interval, 40> stack;
+  // The coarse probes' states are known valid: the bisection starts from the intervals between them.
+  std::array<Interval, 48> stack;
   std::size_t top = 0;
-  stack[top++] = Interval{1, n - 1};
+  unsigned int lo = 1;
+  for (const double t : kProbeOrder) {
+    const unsigned int i = static_cast<unsigned int>(std::lround(t * n));
+    if (i < lo || i >= n) continue;
+    if (i > lo) stack[top++] = Interval{lo, i - 1};
+    lo = i + 1;
+  }
+  if (lo <= n - 1) stack[top++] = Interval{lo, n - 1};
   ob::State* probe = si_->allocState();
   bool valid = true;
   while (valid && top > 0) {
@@ -116,7 +133,6 @@ bool ArmMotionValidator::validAt(const ob::State* s1, const ob::State* s2, doubl
 bool ArmMotionValidator::collidesAtCoarseProbes(const ob::State* s1, const ob::State* s2, unsigned int n) const {
   // Most motions a tree search tries collide, mostly somewhere in their middle: a few exact checks spread
   // over the motion reject those for a fraction of the cost of advancing to the collision from s1.
-  static constexpr double kProbes[] = {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875};
   ob::State* probe = si_->allocState();
   bool hit = false;
   for (const double t : kProbes) {
