@@ -49,9 +49,9 @@ JointVector FunctionCurve::evaluate(double s) const {
   return q;
 }
 
-void FunctionCurve::differentiate(double s, JointVector& dq, JointVector& ddq) const {
+void FunctionCurve::differentiate(double s, JointVector& dq, JointVector& ddq, const JointVector* at_s) const {
   const double c = std::clamp(s, step_, 1.0 - step_);
-  const JointVector lo = evaluate(c - step_), mid = evaluate(c), hi = evaluate(c + step_);
+  const JointVector lo = evaluate(c - step_), mid = at_s && c == s ? *at_s : evaluate(c), hi = evaluate(c + step_);
   for (std::size_t i = 0; i < kDof; ++i) {
     dq[i] = (hi[i] - lo[i]) / (2.0 * step_);
     ddq[i] = (hi[i] - 2.0 * mid[i] + lo[i]) / (step_ * step_);
@@ -62,7 +62,7 @@ CurvePoint FunctionCurve::at(double s) const {
   CurvePoint p;
   s = std::clamp(s, 0.0, 1.0);
   p.q = evaluate(s);
-  differentiate(s, p.dq, p.ddq);
+  differentiate(s, p.dq, p.ddq, &p.q);
   return p;
 }
 

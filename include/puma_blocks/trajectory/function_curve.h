@@ -44,7 +44,8 @@ class FunctionCurve : public PathCurve {
 
  private:
   JointVector evaluate(double s) const;
-  void differentiate(double s, JointVector& dq, JointVector& ddq) const;
+  // Central differences about s (moved inside [step, 1 - step]); `at_s`: q(s) if known (saves an evaluation).
+  void differentiate(double s, JointVector& dq, JointVector& ddq, const JointVector* at_s = nullptr) const;
   std::function<JointVector(double)> q_;
   std::string name_;
   double step_ = 1e-4;
