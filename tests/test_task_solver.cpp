@@ -4,6 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/common/data_paths.h"
 #include "puma_blocks/common/input_error.h"
@@ -42,6 +48,37 @@ TEST(TaskSolver, SameSeedGivesTheSameTrajectory) {
   const TaskResult b = solveTask(f.robot, f.scenario, f.matrix, f.options);
   ASSERT_TRUE(a.solved) << a.failure;
   EXPECT_EQ(trajectoryCsv(a), trajectoryCsv(b));
+}
+
+// The files written from a solve carry its trajectory exactly: solution.json's points (written as text, not
+// through nlohmann::json) read back to the same doubles, and trajectory.csv is what printf's "%.6f" and "%.12f"
+// give (it is written with std::to_chars).
+TEST(TaskSolver, TheSolutionFilesCarryTheTrajectoryExactly) {
+  const Fixture f = load("seed-3-scattered");
+  const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(r.solved) << r.failure;
+  const nlohmann::json j = nlohmann::json::parse(solutionJson(*f.robot, f.scenario, f.options, r));
+  EXPECT_EQ(j.at("status"), "solved");
+  EXPECT_EQ(j.at("timing").at("total_s").get<double>(), r.timing.total_s);
+  const nlohmann::json& points = j.at("trajectory").at("points");
+  ASSERT_EQ(points.size(), r.trajectory.points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    ASSERT_EQ(points[i].at("t").get<double>(), r.trajectory.points[i].t) << "point " << i;
+    for (std::size_t k = 0; k < kDof; ++k)
+      ASSERT_EQ(points[i].at("q").at(k).get<double>(), r.trajectory.points[i].q[k]) << "point " << i;
+  }
+  std::istringstream csv(trajectoryCsv(r));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t,q1,q2,q3,q4,q5,q6");
+  for (const TrajectoryPoint& p : r.trajectory.points) {
+    ASSERT_TRUE(std::getline(csv, line));
+    char expected[256];
+    std::snprintf(expected, sizeof expected, "%.6f,%.12f,%.12f,%.12f,%.12f,%.12f,%.12f", p.t, p.q[0], p.q[1], p.q[2],
+                  p.q[3], p.q[4], p.q[5]);
+    ASSERT_EQ(line, expected);
+  }
+  EXPECT_FALSE(std::getline(csv, line));
 }
 
 TEST(TaskSolver, SeedAndTableStrategiesAlsoBuildTheTower) {
