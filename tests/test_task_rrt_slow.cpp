@@ -1,8 +1,7 @@
 // solveTask end to end with OMPL's RRT (single tree) instead of RRTConnect, with a longer time limit per
-// motion: the same checks as test_task_solver.cpp. RRT needs seconds for each transfer across the wall, so
-// only the one-stack scene runs by default (23 s here, 20 s limit, seed 1). The other two seed scenes solve
-// too but take 89 s (seed-3, 3 moves: failed 20 s attempts before other grasps succeed) and 208 s (seed-5,
-// 8 moves) on this machine, too long for the suite's 10 minutes; run them with --gtest_also_run_disabled_tests.
+// motion (20 s, seed 1): the same checks as test_task_solver.cpp, on the seed's three scenes. RRT needs seconds
+// for some transfers across the wall: here the one-stack scene takes ~10 s, the scattered one ~38 s (3 moves: a
+// 20 s attempt fails before another grasp succeeds) and the two-stack one ~85 s (8 moves). Labelled slow.
 
 #include <gtest/gtest.h>
 
@@ -28,8 +27,8 @@ void expectRrtSolves(const char* scene) {
 }
 
 TEST(TaskSolverRrt, BuildsTheOneStackTower) { expectRrtSolves("seed-4-one-stack"); }
-TEST(TaskSolverRrt, DISABLED_BuildsTheScatteredTower) { expectRrtSolves("seed-3-scattered"); }
-TEST(TaskSolverRrt, DISABLED_BuildsTheTwoStackTower) { expectRrtSolves("seed-5-two-stacks"); }
+TEST(TaskSolverRrt, BuildsTheScatteredTower) { expectRrtSolves("seed-3-scattered"); }
+TEST(TaskSolverRrt, BuildsTheTwoStackTower) { expectRrtSolves("seed-5-two-stacks"); }
 
 }  // namespace
 }  // namespace puma_blocks
