@@ -81,8 +81,8 @@ bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::
   for (std::size_t j = 0; j < kDof; ++j) motion[j] = b[j] - a[j];
   // Depth-first bisection of the unknown states 1 .. n-1. A bound at the middle state m of an interval holds on
   // both sides of m (it depends on |dq| only), so one query can clear the whole interval; `enough` tells the
-  // checker how much would, which lets it skip the pairs that cannot matter. Each split leaves one interval on
-  // the stack per level: log2(n) + 1 entries at most.
+  // checker how much would, which lets it skip the pairs that cannot matter. The stack starts with the (at most
+  // 8) intervals between the probes, and each split adds at most one entry per level: 8 + log2(n) + 1 < 48.
   struct Interval {
     unsigned int lo, hi;
   };
