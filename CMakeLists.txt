@@ -51,6 +51,17 @@ set_target_properties(puma_blocks_core PROPERTIES EXPORT_NAME core
 target_include_directories(puma_blocks_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_options(puma_blocks_core PRIVATE ${PUMA_WARNINGS})
+# Calls between the library's own functions go straight to them, not through the PLT, and may be inlined
+# within a file: the library relies on no function of its own being interposed. (Measured: the collision
+# checker's calls into the narrow phase were PLT calls.)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-fno-semantic-interposition PUMA_HAS_NO_SEMANTIC_INTERPOSITION)
+if(PUMA_HAS_NO_SEMANTIC_INTERPOSITION)
+  target_compile_options(puma_blocks_core PRIVATE -fno-semantic-interposition)
+endif()
+if(PUMA_BLOCKS_SHARED AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(puma_blocks_core PRIVATE -Wl,-Bsymbolic-functions)
+endif()
 # The source dir is the in-tree data root; consumers of the installed package never see it.
 file(RELATIVE_PATH PUMA_BLOCKS_LIB_TO_DATA /prefix/${CMAKE_INSTALL_LIBDIR} /prefix/${PUMA_BLOCKS_INSTALL_DATADIR})
 target_compile_definitions(puma_blocks_core

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <new>
 
 #include "ball_cover.h"
 #include "primitive_collision.h"
@@ -34,10 +35,12 @@ constexpr double kDisplacementMargin = 1e-5;
 struct MovingShape {
   ObjectId id;
   std::string name;
-  int frame = -1;  // link whose frame carries it
+  int link = -1;   // link it belongs to (self-collision matrix, rigid bodies)
+  int frame = -1;  // link whose frame carries it: `link` or, across fixed joints, the link a joint moves
   Primitive primitive;
   Primitive padded;                // inflated by the padding: the form it takes as the second shape of a self pair
   Pose origin = Pose::Identity();  // in the frame of link `frame`
+  bool origin_turned = false;      // origin's rotation is not the identity
   double radius = 0.0;             // bounding radius about its centre
   double padded_radius = 0.0;      // of `padded`
   bool fixed = false;              // on a link no joint moves (the pedestal)
@@ -100,6 +103,18 @@ struct ShapePair {
   std::uint16_t a = 0, b = 0;  // world pairs: moving a, world b; self pairs: moving a, moving b
 };
 
+// What a query reads of a moving shape before the narrow phase, kept dense (MovingShape is large): where its
+// centre is (prepare) and, for the shapes with world pairs, their range and the squared bounding radius.
+struct ShapeCentre {
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // the centre in its frame
+  std::size_t frame = 0;
+};
+struct WorldTest {
+  std::size_t shape = 0;
+  std::size_t begin = 0, end = 0;  // its world pairs
+  double radius2 = 0.0;
+};
+
 // What the distance bounds need of a self pair: the joints moving one shape but not the other and their reach
 // over the two shapes; only they change the pair's relative pose.
 struct SelfPairMotion {
@@ -108,7 +123,10 @@ struct SelfPairMotion {
 
 // Per-query scratch, on the caller's stack.
 struct Scratch {
-  LinkPoses links;
+  // The poses of the first links (the shapes' frames), constructed by prepare() in raw storage: a LinkPoses
+  // would construct all kMaxLinks of its poses on every query, a tenth of a free check's overhead.
+  alignas(Pose) unsigned char frame_storage[sizeof(Pose) * RobotModel::kMaxLinks];
+  Pose* frames = nullptr;
   std::array<Eigen::Vector3d, kMaxMovingShapes> centre;
   std::array<PlacedPrimitive, kMaxMovingShapes> placed;
   std::array<PlacedPrimitive, kMaxMovingShapes> placed_padded;  // unused without padding
@@ -134,6 +152,21 @@ Pose translation(const Eigen::Vector3d& t) {
   Pose p = Pose::Identity();
   p.translation() = t;
   return p;
+}
+
+// Puts a shape of `link`, at `origin` in that link's frame, into the frame of the nearest link at or above it
+// that a joint moves (or the root): the fixed links below it then need no forward kinematics of their own.
+void setFrame(const RobotModel& robot, int link, const Pose& origin, MovingShape& m) {
+  Pose o = origin;
+  int l = link;
+  for (const Link* k = &robot.links()[static_cast<std::size_t>(l)]; k->joint < 0 && k->parent >= 0;
+       k = &robot.links()[static_cast<std::size_t>(l)]) {
+    o = k->joint_origin * o;
+    l = k->parent;
+  }
+  m.frame = l;
+  m.origin = o;
+  m.origin_turned = !o.linear().isIdentity(0.0);
 }
 
 Geometry toGeometry(const Primitive& p, const Pose& pose) {
@@ -162,9 +195,15 @@ struct CollisionChecker::Impl {
   Bounds world_union;  // around every world object: one test rules a shape out of all of them
   std::vector<ShapePair> self_pairs;   // moving x moving
   std::vector<SelfPairMotion> self_motion;  // indexed like self_pairs
+  // The broad phase's inputs, dense: by moving shape; the shapes with world pairs; by self pair, the squared
+  // sum of the bounding radii (the second shape's padded).
+  std::vector<ShapeCentre> centres;
+  std::vector<WorldTest> world_tests;
+  std::vector<double> self_reach2;
   // Pairs of fixed shapes with the world never change: tested once here.
   std::vector<CollisionPair> static_collisions;
   std::array<double, kDof> reach{};
+  std::size_t frame_count = 0;  // forward kinematics need links 0 .. frame_count - 1: every shape's frame
   mutable std::atomic<std::uint64_t> checks{0};
 
   bool allowed(const ObjectId& x, const ObjectId& y) const {
@@ -184,22 +223,32 @@ struct CollisionChecker::Impl {
 
   // Forward kinematics and the shapes' centres; nothing is placed for the narrow phase yet.
   void prepare(const JointVector& q, Scratch& s) const {
-    computeLinkPoses(*robot, q, s.links);
-    for (std::size_t i = 0; i < moving.size(); ++i) {
-      const MovingShape& m = moving[i];
-      s.centre[i] = s.links.pose[static_cast<std::size_t>(m.frame)] * m.origin.translation();
-    }
+    Pose* frames = reinterpret_cast<Pose*>(s.frame_storage);
+    for (std::size_t i = 0; i < frame_count; ++i) ::new (static_cast<void*>(frames + i)) Pose;
+    s.frames = std::launder(frames);
+    computeLinkPoses(*robot, q, s.frames, frame_count);
+    for (std::size_t i = 0; i < centres.size(); ++i) s.centre[i] = s.frames[centres[i].frame] * centres[i].offset;
     s.is_placed = s.is_placed_padded = 0;
   }
 
   Pose shapePose(const Scratch& s, std::size_t i) const {
-    return s.links.pose[static_cast<std::size_t>(moving[i].frame)] * moving[i].origin;
+    return s.frames[static_cast<std::size_t>(moving[i].frame)] * moving[i].origin;
+  }
+
+  // The shape's placement from its frame's rotation and its centre (prepare() has it), no pose product.
+  void place(const Scratch& s, std::size_t i, const Primitive& primitive, PlacedPrimitive& out) const {
+    const MovingShape& m = moving[i];
+    const auto& rotation = s.frames[static_cast<std::size_t>(m.frame)].linear();
+    if (m.origin_turned)
+      collision_detail::place(primitive, rotation * m.origin.linear(), s.centre[i], out);
+    else
+      collision_detail::place(primitive, rotation, s.centre[i], out);
   }
 
   const PlacedPrimitive& placed(Scratch& s, std::size_t i) const {
     const std::uint64_t bit = std::uint64_t{1} << i;
     if (!(s.is_placed & bit)) {
-      collision_detail::place(moving[i].primitive, shapePose(s, i), s.placed[i]);
+      place(s, i, moving[i].primitive, s.placed[i]);
       s.is_placed |= bit;
     }
     return s.placed[i];
@@ -210,38 +259,29 @@ struct CollisionChecker::Impl {
     if (padding == 0.0) return placed(s, i);
     const std::uint64_t bit = std::uint64_t{1} << i;
     if (!(s.is_placed_padded & bit)) {
-      collision_detail::place(moving[i].padded, shapePose(s, i), s.placed_padded[i]);
+      place(s, i, moving[i].padded, s.placed_padded[i]);
       s.is_placed_padded |= bit;
     }
     return s.placed_padded[i];
-  }
-
-  bool worldBroadPhase(const Scratch& s, const ShapePair& p) const {
-    const double r = moving[p.a].radius;
-    return world_bounds[p.b].squaredDistance(s.centre[p.a]) <= r * r;
-  }
-
-  bool selfBroadPhase(const Scratch& s, const ShapePair& p) const {
-    const double r = moving[p.a].radius + moving[p.b].padded_radius;
-    return (s.centre[p.a] - s.centre[p.b]).squaredNorm() <= r * r;
   }
 
   // Runs broad and narrow phase over the world pairs, then the self pairs; `visit(is_world, pair, hit)` is
   // called for every pair reaching the narrow phase and returns true to stop.
   template <typename Visit>
   void forEachNarrowPhase(Scratch& s, Visit&& visit) const {
-    for (std::size_t i = 0; i < moving.size(); ++i) {
-      const double r = moving[i].radius;
-      if (world_union.squaredDistance(s.centre[i]) > r * r) continue;
-      for (std::size_t k = world_range[i]; k < world_range[i + 1]; ++k) {
+    for (const WorldTest& t : world_tests) {
+      const Eigen::Vector3d& c = s.centre[t.shape];
+      if (world_union.squaredDistance(c) > t.radius2) continue;
+      for (std::size_t k = t.begin; k < t.end; ++k) {
         const ShapePair& p = world_pairs[k];
-        if (!worldBroadPhase(s, p)) continue;
+        if (world_bounds[p.b].squaredDistance(c) > t.radius2) continue;
         const bool hit = collision_detail::intersect(placed(s, p.a), fixed_world[p.b].placed);
         if (visit(true, p, hit)) return;
       }
     }
-    for (const ShapePair& p : self_pairs) {
-      if (!selfBroadPhase(s, p)) continue;
+    for (std::size_t k = 0; k < self_pairs.size(); ++k) {
+      const ShapePair& p = self_pairs[k];
+      if ((s.centre[p.a] - s.centre[p.b]).squaredNorm() > self_reach2[k]) continue;
       const bool hit = collision_detail::intersect(placed(s, p.a), placedPadded(s, p.b));
       if (visit(false, p, hit)) return;
     }
@@ -276,6 +316,7 @@ void CollisionChecker::Impl::build(const SelfCollisionMatrix& matrix) {
                          std::to_string(scenario.blocks.size()));
   base = scenario.basePose();
   addMovingShapes();
+  for (const MovingShape& m : moving) frame_count = std::max(frame_count, static_cast<std::size_t>(m.frame) + 1);
   addWorldShapes();
   addPairs(matrix);
   testFixedPairs();
@@ -290,9 +331,9 @@ void CollisionChecker::Impl::addMovingShapes() {
     MovingShape m;
     m.id = ObjectId{ObjectId::Kind::Link, r.link};
     m.name = robot->links()[static_cast<std::size_t>(r.link)].name;
-    m.frame = r.link;
+    m.link = r.link;
     m.primitive = r.primitive;
-    m.origin = r.origin;
+    setFrame(*robot, r.link, r.origin, m);
     m.radius = r.radius;
     m.padded = collision_detail::inflated(m.primitive, padding);
     m.padded_radius = collision_detail::boundingRadius(m.padded);
@@ -303,9 +344,9 @@ void CollisionChecker::Impl::addMovingShapes() {
     MovingShape m;
     m.id = ObjectId{ObjectId::Kind::HeldBlock, world.held_block};
     m.name = "held:" + scenario.blocks[static_cast<std::size_t>(world.held_block)].name;
-    m.frame = robot->toolLink();
+    m.link = robot->toolLink();
     m.primitive = Primitive{Geometry::Type::Cylinder, Eigen::Vector3d(scenario.block_radius, scenario.block_height, 0)};
-    m.origin = world.held_in_tool;
+    setFrame(*robot, m.link, world.held_in_tool, m);
     m.radius = collision_detail::boundingRadius(m.primitive);
     m.padded = collision_detail::inflated(m.primitive, padding);
     m.padded_radius = collision_detail::boundingRadius(m.padded);
@@ -378,9 +419,9 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
       if (allowed(a.id, b.id)) continue;
       const bool a_link = a.id.kind == ObjectId::Kind::Link, b_link = b.id.kind == ObjectId::Kind::Link;
       if (a_link && b_link) {
-        if (a.frame == b.frame || disabled[static_cast<std::size_t>(a.frame) * n_links + static_cast<std::size_t>(b.frame)])
+        if (a.link == b.link || disabled[static_cast<std::size_t>(a.link) * n_links + static_cast<std::size_t>(b.link)])
           continue;
-      } else if (holdsBlock(a_link ? a.frame : b.frame)) {
+      } else if (holdsBlock(a_link ? a.link : b.link)) {
         continue;
       }
       self_pairs.push_back({static_cast<std::uint16_t>(i), static_cast<std::uint16_t>(j)});
@@ -391,6 +432,15 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
     }
   }
   world_range.push_back(world_pairs.size());
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    centres.push_back({moving[i].origin.translation(), static_cast<std::size_t>(moving[i].frame)});
+    if (world_range[i] < world_range[i + 1])
+      world_tests.push_back({i, world_range[i], world_range[i + 1], moving[i].radius * moving[i].radius});
+  }
+  for (const ShapePair& p : self_pairs) {
+    const double r = moving[p.a].radius + moving[p.b].padded_radius;
+    self_reach2.push_back(r * r);
+  }
   if (!world_bounds.empty()) {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     for (const Bounds& b : world_bounds) {
@@ -482,7 +532,7 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
     if (has_centres & (std::uint64_t{1} << i)) return;
     has_centres |= std::uint64_t{1} << i;
     const MovingShape& m = moving[i];
-    const Pose& link = s.links.pose[static_cast<std::size_t>(m.frame)];
+    const Pose& link = s.frames[static_cast<std::size_t>(m.frame)];
     for (std::size_t k = m.ball_begin; k < m.ball_end; ++k) centre[k] = link * balls[k].centre;
   };
   double best = cap;

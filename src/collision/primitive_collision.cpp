@@ -74,6 +74,42 @@ struct ShapeHolder {
   Geometry::Type type;
 };
 
+// The unit quaternion of a rotation matrix by Shepperd's method: from the largest of the four squared
+// components, for accuracy, as Eigen's conversion (which FCL's shapeToGJK runs) does. The largest is picked
+// with selects rather than branches: the orientations a planner asks about are random, so a branch on it was
+// mispredicted about every other call, and that made the conversion cost a third of a free state's overhead.
+// Returns (x, y, z, w); q and -q are the same rotation, so w may come out negative.
+void shepperdQuaternion(const Eigen::Matrix3d& r, double out[4]) {
+  const double tw = 1.0 + r(0, 0) + r(1, 1) + r(2, 2);  // 4 w^2
+  const double tx = 1.0 + r(0, 0) - r(1, 1) - r(2, 2);  // 4 x^2
+  const double ty = 1.0 - r(0, 0) + r(1, 1) - r(2, 2);  // 4 y^2
+  const double tz = 1.0 - r(0, 0) - r(1, 1) + r(2, 2);  // 4 z^2
+  // Row k: (x, y, z, w) times 4 q_k, where q_k is the component t_k gives.
+  const double a = r(2, 1) - r(1, 2), b = r(0, 2) - r(2, 0), c = r(1, 0) - r(0, 1);
+  const double d = r(0, 1) + r(1, 0), e = r(0, 2) + r(2, 0), f = r(1, 2) + r(2, 1);
+  const double rows[4][4] = {{a, b, c, tw}, {tx, d, e, a}, {d, ty, f, b}, {e, f, tz, c}};
+  int k = 0;
+  double t = tw;
+  k = tx > t ? 1 : k;
+  t = tx > t ? tx : t;
+  k = ty > t ? 2 : k;
+  t = ty > t ? ty : t;
+  k = tz > t ? 3 : k;
+  t = tz > t ? tz : t;
+  const double s = 0.5 / std::sqrt(t);
+  for (int i = 0; i < 4; ++i) out[i] = rows[k][i] * s;
+}
+
+// The pose part of a libccd object: position, rotation and its inverse (the conjugate: the quaternion is
+// unit to rounding, where libccd's ccdQuatInvert would divide by its squared norm).
+void setPose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& centre, fcl::detail::ccd_obj_t& o) {
+  double q[4];
+  shepperdQuaternion(rotation, q);
+  ccdVec3Set(&o.pos, centre.x(), centre.y(), centre.z());
+  ccdQuatSet(&o.rot, q[0], q[1], q[2], q[3]);
+  ccdQuatSet(&o.rot_inv, -q[0], -q[1], -q[2], q[3]);
+}
+
 fcl::Transform3d toFcl(const Pose& pose) {
   fcl::Transform3d t = fcl::Transform3d::Identity();
   t.linear() = pose.linear();
@@ -103,36 +139,36 @@ Primitive inflated(const Primitive& p, double margin) {
 }
 
 void place(const Primitive& p, const Pose& pose, PlacedPrimitive& out) {
+  place(p, pose.linear(), pose.translation(), out);
+}
+
+void place(const Primitive& p, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& centre, PlacedPrimitive& out) {
   out.type = p.type;
-  // What GJKInitializer<...>::createGJKObject does (FCL's shapeToGJK for the pose, then the half sizes as
-  // boxToGJK / cylToGJK / sphereToGJK set them), into our storage instead of `new`. shapeToGJK reads only the
-  // transform, so one shape object serves every call: building and destroying an FCL shape here (its
-  // destructor is a call into libfcl) cost more than the conversion itself.
-  static const fcl::Sphered pose_only(1.0);
-  fcl::Transform3d tf;
-  tf.linear() = pose.linear();
-  tf.translation() = pose.translation();
+  // What GJKInitializer<...>::createGJKObject does (the pose as shapeToGJK sets it, then the half sizes as
+  // boxToGJK / cylToGJK / sphereToGJK set them), into our storage instead of `new`.
+  fcl::detail::ccd_obj_t* o = nullptr;
   switch (p.type) {
     case Geometry::Type::Box: {
       auto* box = ::new (out.storage) ccd_box_t;
-      fcl::detail::shapeToGJK(pose_only, tf, box);
       for (int k = 0; k < 3; ++k) box->dim[k] = p.size[k] / 2.0;
+      o = box;
       break;
     }
     case Geometry::Type::Cylinder: {
       auto* cyl = ::new (out.storage) ccd_cyl_t;
-      fcl::detail::shapeToGJK(pose_only, tf, cyl);
       cyl->radius = p.size.x();
       cyl->height = p.size.y() / 2.0;
+      o = cyl;
       break;
     }
     case Geometry::Type::Sphere: {
       auto* sphere = ::new (out.storage) ccd_sphere_t;
-      fcl::detail::shapeToGJK(pose_only, tf, sphere);
       sphere->radius = p.size.x();
+      o = sphere;
       break;
     }
   }
+  setPose(rotation, centre, *o);
 }
 
 bool intersect(const PlacedPrimitive& a, const PlacedPrimitive& b) {

@@ -43,6 +43,10 @@ struct PlacedPrimitive {
 /// Places `primitive` at `pose`. Allocation-free.
 void place(const Primitive& primitive, const Pose& pose, PlacedPrimitive& out);
 
+/// Places `primitive` with its centre at `centre`, turned by `rotation` (a rotation matrix). Allocation-free.
+void place(const Primitive& primitive, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& centre,
+           PlacedPrimitive& out);
+
 /// True when the two placed primitives intersect (FCL libccd MPR, FCL's default tolerance and iterations).
 /// Allocation-free; thread safe.
 bool intersect(const PlacedPrimitive& a, const PlacedPrimitive& b);

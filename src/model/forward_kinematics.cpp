@@ -1,5 +1,6 @@
 #include "puma_blocks/model/forward_kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fast_math.h"
@@ -62,24 +63,32 @@ Pose chainProduct(const std::array<DhRow, kDof>& dh, const std::array<DhTwist, k
 }  // namespace
 
 void computeLinkPoses(const RobotModel& model, const JointVector& q, LinkPoses& out) {
+  computeLinkPoses(model, q, out, model.links().size());
+}
+
+void computeLinkPoses(const RobotModel& model, const JointVector& q, LinkPoses& out, std::size_t link_count) {
+  computeLinkPoses(model, q, out.pose.data(), link_count);
+}
+
+void computeLinkPoses(const RobotModel& model, const JointVector& q, Pose* poses, std::size_t link_count) {
   const auto& links = model.links();
-  const std::size_t n = links.size();
+  const std::size_t n = std::min(link_count, links.size());
   // All six sin/cos at once (vectorised), off the chain's critical path.
   double sq[kDof], cq[kDof];
   detail::fastSinCosN<kDof>(q.data(), sq, cq);
   for (std::size_t i = 0; i < n; ++i) {
     const Link& link = links[i];
-    Pose& pose = out.pose[i];
+    Pose& pose = poses[i];
     if (link.parent < 0) {
       pose = link.joint_origin;
     } else if (link.origin_is_permutation) {
-      const Pose& parent = out.pose[static_cast<std::size_t>(link.parent)];
+      const Pose& parent = poses[static_cast<std::size_t>(link.parent)];
       pose.translation() = parent.translation() + parent.linear() * link.joint_origin.translation();
       for (int c = 0; c < 3; ++c)
         pose.linear().col(c) = link.origin_sign[static_cast<std::size_t>(c)] *
                                parent.linear().col(link.origin_axis[static_cast<std::size_t>(c)]);
     } else {
-      pose = out.pose[static_cast<std::size_t>(link.parent)] * link.joint_origin;
+      pose = poses[static_cast<std::size_t>(link.parent)] * link.joint_origin;
     }
     if (link.joint < 0) continue;
     const auto j = static_cast<std::size_t>(link.joint);
