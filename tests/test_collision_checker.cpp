@@ -364,25 +364,38 @@ TEST(CollisionChecker, ClearanceMatchesBruteForceDistance) {
 }
 
 // The narrow phase (libccd MPR on caller-owned objects) gives fcl::collide's answers on every pair the checker
-// tests, except within FCL's tolerance of touching.
+// tests, except within FCL's tolerance of touching. With the hand empty, and holding a block tilted in the
+// grip (a shape whose pose is turned from its link's frame).
 TEST(CollisionChecker, NarrowPhaseAgreesWithFclCollide) {
-  const CollisionChecker c = sceneChecker();
-  std::mt19937_64 rng(5);
-  int hits = 0, compared = 0;
-  for (int i = 0; i < 300; ++i) {
-    const JointVector q = test::randomConfiguration(*puma(), rng);
-    for (const PrimitivePair& p : c.narrowPhasePairs(q, CollisionChecker::PairSelection::All)) {
-      const collision_detail::Primitive a{p.first.type, p.first.size}, b{p.second.type, p.second.size};
-      const double gap = collision_detail::distance(a, p.first.origin, b, p.second.origin);
-      if (std::abs(gap) < 1e-4 && gap != -1.0) continue;  // touching, within tolerance
-      EXPECT_EQ(p.intersecting, collision_detail::collideReference(a, p.first.origin, b, p.second.origin))
-          << p.first_name << " - " << p.second_name;
-      ++compared;
-      hits += p.intersecting;
+  const Scenario s = test::seedFiveBlockScene();
+  WorldState tilted = WorldState::initial(s);
+  tilted.held_block = s.blockIndex("white");
+  tilted.held_in_tool = Pose::Identity();
+  tilted.held_in_tool.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
+  tilted.held_in_tool.translation() = Eigen::Vector3d(0.0, 0.0, 0.02);
+  const CollisionChecker empty = sceneChecker(), holding = sceneChecker(&tilted);
+  for (const CollisionChecker* c : {&empty, &holding}) {
+    std::mt19937_64 rng(5);
+    int hits = 0, compared = 0, held = 0;
+    for (int i = 0; i < 300; ++i) {
+      const JointVector q = test::randomConfiguration(*puma(), rng);
+      for (const PrimitivePair& p : c->narrowPhasePairs(q, CollisionChecker::PairSelection::All)) {
+        const collision_detail::Primitive a{p.first.type, p.first.size}, b{p.second.type, p.second.size};
+        const double gap = collision_detail::distance(a, p.first.origin, b, p.second.origin);
+        if (std::abs(gap) < 1e-4 && gap != -1.0) continue;  // touching, within tolerance
+        EXPECT_EQ(p.intersecting, collision_detail::collideReference(a, p.first.origin, b, p.second.origin))
+            << p.first_name << " - " << p.second_name;
+        ++compared;
+        hits += p.intersecting;
+        held += p.first_name == "held:white" || p.second_name == "held:white";
+      }
+    }
+    EXPECT_GT(compared, 10000);
+    EXPECT_GT(hits, 100);
+    if (c == &holding) {
+      EXPECT_GT(held, 1000);
     }
   }
-  EXPECT_GT(compared, 10000);
-  EXPECT_GT(hits, 100);
 }
 
 TEST(CollisionChecker, IsValidTestsExactlyTheBroadPhaseSurvivorsUpToTheFirstHit) {

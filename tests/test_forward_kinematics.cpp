@@ -120,6 +120,31 @@ TEST_F(ForwardKinematics, EachLinkFrameIsThePartialDhProduct) {
   }
 }
 
+// The first links alone, as the collision checker computes them, are those links of the whole tree; the
+// links after them are not touched.
+TEST_F(ForwardKinematics, TheFirstLinksAloneAreTheFirstLinksOfTheWholeTree) {
+  std::mt19937_64 rng(8);
+  const std::size_t n = model.links().size();
+  for (int i = 0; i < 50; ++i) {
+    const JointVector q = randomInLimits(rng);
+    LinkPoses all;
+    computeLinkPoses(model, q, all);
+    for (std::size_t count = 0; count <= n; ++count) {
+      LinkPoses some;
+      Pose marker = Pose::Identity();
+      marker.translation() = Eigen::Vector3d::Constant(42.0);
+      some.pose.fill(marker);
+      computeLinkPoses(model, q, some, count);
+      for (std::size_t l = 0; l < n; ++l) {
+        if (l < count)
+          EXPECT_EQ(some.pose[l].matrix(), all.pose[l].matrix()) << "link " << l << " of " << count;
+        else
+          EXPECT_EQ(some.pose[l].matrix(), marker.matrix()) << "link " << l << " of " << count;
+      }
+    }
+  }
+}
+
 // Corke's named poses, with the flange position worked out by hand from the table (see each comment).
 TEST_F(ForwardKinematics, CorkeNamedPoses) {
   struct Named {
