@@ -59,6 +59,9 @@ check_cxx_compiler_flag(-fno-semantic-interposition PUMA_HAS_NO_SEMANTIC_INTERPO
 if(PUMA_HAS_NO_SEMANTIC_INTERPOSITION)
   target_compile_options(puma_blocks_core PRIVATE -fno-semantic-interposition)
 endif()
+# std::sqrt inline, without a branch to the library call that sets errno for a negative argument: the
+# distance bounds take square roots in their inner loops, and nothing here reads errno.
+target_compile_options(puma_blocks_core PRIVATE -fno-math-errno)
 if(PUMA_BLOCKS_SHARED AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   target_link_options(puma_blocks_core PRIVATE -Wl,-Bsymbolic-functions)
 endif()

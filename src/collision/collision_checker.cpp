@@ -300,7 +300,8 @@ struct CollisionChecker::Impl {
   template <typename WorldRate, typename SelfRate>
   double safeBound(const Scratch& s, WorldRate&& worldRate, SelfRate&& selfRate, double cap) const;
   // Lower bound on self pair k's gap (padding included), from its cover balls and exact shapes.
-  // `enough`: a gap at least this large is as good as any larger one to the caller (skips the exact part).
+  // `enough`: a gap at least this large is as good as any larger one to the caller, who gets at least
+  // `enough` back then (pairs that cannot come below it, and the exact part, are skipped).
   double selfGap(const Scratch& s, const Eigen::Vector3d* centre, std::size_t k, double enough) const;
 };
 
@@ -502,17 +503,23 @@ double CollisionChecker::Impl::selfGap(const Scratch& s, const Eigen::Vector3d* 
   // The narrow phase tests a against b inflated. Two lower bounds of that gap, the larger kept: a's balls to
   // b's padded balls, and b's padded balls to a's exact shape (points of a and ball centres, which are points
   // of b, are all the bound's reasoning moves).
-  // A ball pair whose squared centre distance shows it cannot lower the gap found so far needs no sqrt.
+  // Ball pairs that cannot come below both the gap found so far and `enough` are skipped on their squared
+  // centre distance (no sqrt), and so is a ball of a whose distance from b's centre shows that none of b's
+  // balls (all within padded_cover of it) can.
   double ball_gap = std::numeric_limits<double>::infinity();
-  for (std::size_t i = a.ball_begin; i < a.ball_end; ++i)
+  const Eigen::Vector3d& b_centre = s.centre[p.b];
+  for (std::size_t i = a.ball_begin; i < a.ball_end; ++i) {
+    const double row_reach = std::min(ball_gap, enough) + balls[i].radius + b.padded_cover;
+    if (row_reach >= 0.0 && (centre[i] - b_centre).squaredNorm() >= row_reach * row_reach) continue;
     for (std::size_t j = b.ball_begin; j < b.ball_end; ++j) {
       const double radii = balls[i].radius + balls[j].padded_radius;
-      const double reach = ball_gap + radii;
+      const double reach = std::min(ball_gap, enough) + radii;
       const double d2 = (centre[i] - centre[j]).squaredNorm();
       if (reach >= 0.0 && d2 >= reach * reach) continue;
       ball_gap = std::min(ball_gap, std::sqrt(d2) - radii);
     }
-  if (ball_gap >= enough) return ball_gap;
+  }
+  if (ball_gap >= enough) return enough;  // every pair skipped: the gap is at least `enough`
   const Pose to_a = shapePose(s, p.a).inverse();
   double b_to_a = std::numeric_limits<double>::infinity();
   for (std::size_t j = b.ball_begin; j < b.ball_end; ++j)
@@ -574,7 +581,10 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
     const double enough = rate > 0.0 ? best * rate + kDisplacementMargin : std::numeric_limits<double>::infinity();
     placeBalls(p.a);
     placeBalls(p.b);
-    if (!consider(selfGap(s, centre.data(), k, std::max(enough, 2.0 * kDisplacementMargin)), rate)) return 0.0;
+    const double need = std::max(enough, 2.0 * kDisplacementMargin);
+    const double gap = selfGap(s, centre.data(), k, need);
+    if (gap >= need) continue;  // cannot lower `best` (and dividing it back could round it down)
+    if (!consider(gap, rate)) return 0.0;
   }
   return best;
 }

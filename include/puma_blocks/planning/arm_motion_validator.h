@@ -68,7 +68,8 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   static constexpr unsigned int kBoundFrom = 2;
   // The state at fraction t of s1 -> s2, written into `probe`, checked.
   bool validAt(const ompl::base::State* s1, const ompl::base::State* s2, double t, ompl::base::State* probe) const;
-  // True when one of a few exact checks spread over the motion's n states (not its ends) finds a collision.
+  // True when one of a few exact checks spread over the motion's n states (s2 among them, not s1) finds a
+  // collision.
   bool collidesAtCoarseProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
 
   std::array<double, kDof> reach_;
