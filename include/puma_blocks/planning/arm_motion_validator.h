@@ -63,8 +63,8 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
                             bool check_last) const;
   // Whether states 1 .. n-1 of s1 -> s2 are all valid (conservative advancement, bisection order).
   bool intermediateStatesValid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
-  // Intervals reaching fewer states than this from their middle are checked state by state (a bound costs
-  // about two exact checks).
+  // Intervals reaching fewer states than this from their middle are checked state by state (measured on the
+  // across-the-wall query: 1 and 3 were no faster).
   static constexpr unsigned int kBoundFrom = 2;
   // The state at fraction t of s1 -> s2, written into `probe`, checked.
   bool validAt(const ompl::base::State* s1, const ompl::base::State* s2, double t, ompl::base::State* probe) const;
