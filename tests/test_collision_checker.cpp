@@ -457,7 +457,6 @@ TEST(CollisionChecker, ManyThreadsGetTheSameAnswersAsOne) {
   for (JointVector& q : qs) q = test::randomConfiguration(*puma(), rng);
   std::vector<char> expected(qs.size());
   for (std::size_t i = 0; i < qs.size(); ++i) expected[i] = c.isValid(qs[i]);
-  const std::uint64_t before = c.validityChecks();
   const int threads = 6, rounds = 3;
   std::vector<std::vector<char>> got(threads, std::vector<char>(qs.size()));
   std::vector<std::thread> pool;
@@ -472,7 +471,6 @@ TEST(CollisionChecker, ManyThreadsGetTheSameAnswersAsOne) {
   }
   for (std::thread& th : pool) th.join();
   for (int t = 0; t < threads; ++t) EXPECT_EQ(got[static_cast<std::size_t>(t)], expected) << "thread " << t;
-  EXPECT_EQ(c.validityChecks() - before, static_cast<std::uint64_t>(threads * rounds) * qs.size());
   const auto free_count = std::count(expected.begin(), expected.end(), 1);
   EXPECT_GT(free_count, 500);
   EXPECT_LT(free_count, 3500);

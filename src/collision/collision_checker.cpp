@@ -6,7 +6,6 @@
 #include "puma_blocks/collision/collision_checker.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -204,7 +203,6 @@ struct CollisionChecker::Impl {
   std::vector<CollisionPair> static_collisions;
   std::array<double, kDof> reach{};
   std::size_t frame_count = 0;  // forward kinematics need links 0 .. frame_count - 1: every shape's frame
-  mutable std::atomic<std::uint64_t> checks{0};
 
   bool allowed(const ObjectId& x, const ObjectId& y) const {
     for (const auto& c : world.allowed_contacts) {
@@ -643,14 +641,16 @@ CollisionChecker::CollisionChecker(CollisionChecker&&) noexcept = default;
 CollisionChecker& CollisionChecker::operator=(CollisionChecker&&) noexcept = default;
 
 namespace {
+// A plain loop: std::all_of over the array was an out-of-line call on every query.
 bool finite(const JointVector& q) {
-  return std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); });
+  bool all = true;
+  for (const double v : q) all &= std::isfinite(v);
+  return all;
 }
 }  // namespace
 
 bool CollisionChecker::isValid(const JointVector& q) const {
   const Impl& m = *impl_;
-  m.checks.fetch_add(1, std::memory_order_relaxed);
   if (!m.static_collisions.empty() || !finite(q)) return false;
   Scratch s;
   m.prepare(q, s);
@@ -779,6 +779,5 @@ const Scenario& CollisionChecker::scenario() const { return impl_->scenario; }
 const WorldState& CollisionChecker::world() const { return impl_->world; }
 double CollisionChecker::padding() const { return impl_->padding; }
 const Pose& CollisionChecker::basePose() const { return impl_->base; }
-std::uint64_t CollisionChecker::validityChecks() const { return impl_->checks.load(std::memory_order_relaxed); }
 
 }  // namespace puma_blocks

@@ -157,9 +157,6 @@ class CollisionChecker {
   /// World pose of the base frame.
   const Pose& basePose() const;
 
-  /// Number of isValid() calls made on this checker (all threads), for statistics.
-  std::uint64_t validityChecks() const;
-
   /// Which primitive pairs reach the narrow phase.
   enum class PairSelection {
     AsIsValid,  ///< exactly the pairs isValid(q) tests with FCL, in its order, up to its first hit
