@@ -26,7 +26,7 @@ double blendLengthForDeviation(double angle, double deviation) {
 
 }  // namespace
 
-BlendedPolyline blendPolyline(const std::vector<JointVector>& waypoints, double max_deviation) {
+BlendedPolyline blendPolyline(const std::vector<JointVector>& waypoints, const std::vector<double>& deviation) {
   const std::size_t n = waypoints.size() - 1;
   BlendedPolyline out;
   out.arcs.assign(n + 1, nullptr);
@@ -35,22 +35,35 @@ BlendedPolyline blendPolyline(const std::vector<JointVector>& waypoints, double 
   for (std::size_t j = 0; j < n; ++j)
     out.full_lines.push_back(std::make_shared<LineCurve>(waypoints[j], waypoints[j + 1]));
 
-  std::vector<double> blend(n + 1, 0.0);
+  // The blend length each corner wants, then each segment shared between its two corners.
+  std::vector<double> blend(n + 1, 0.0), angle(n + 1, 0.0);
   for (std::size_t k = 1; k < n; ++k) {
     const LineCurve& in = *out.full_lines[k - 1];
     const LineCurve& next = *out.full_lines[k];
     const double cosine = toEigen(in.direction()).dot(toEigen(next.direction()));
-    const double angle = std::acos(std::clamp(cosine, -1.0, 1.0));
-    if (angle < kStraightAngle) continue;
-    const double length = std::min({0.5 * in.length(), 0.5 * next.length(),
-                                    blendLengthForDeviation(angle, max_deviation)});
-    if (angle > kPi - kReversalMargin || length < kMinBlendLength) {
+    angle[k] = std::acos(std::clamp(cosine, -1.0, 1.0));
+    if (angle[k] < kStraightAngle) continue;
+    if (angle[k] > kPi - kReversalMargin || !(deviation[k] > 0.0)) {
       out.stops[k] = true;
       continue;
     }
-    blend[k] = length;
-    out.arcs[k] = std::make_shared<ArcCurve>(
-        ArcCurve::cornerBlend(waypoints[k], in.direction(), next.direction(), length));
+    blend[k] = std::min({in.length(), next.length(), blendLengthForDeviation(angle[k], deviation[k])});
+  }
+  std::vector<double> share(n, 1.0);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double wanted = blend[j] + blend[j + 1];
+    if (wanted > out.full_lines[j]->length()) share[j] = out.full_lines[j]->length() / wanted;
+  }
+  for (std::size_t k = 1; k < n; ++k) {
+    if (blend[k] == 0.0) continue;
+    blend[k] *= std::min(share[k - 1], share[k]);
+    if (blend[k] < kMinBlendLength) {
+      blend[k] = 0.0;
+      out.stops[k] = true;
+      continue;
+    }
+    out.arcs[k] = std::make_shared<ArcCurve>(ArcCurve::cornerBlend(waypoints[k], out.full_lines[k - 1]->direction(),
+                                                                   out.full_lines[k]->direction(), blend[k]));
   }
 
   for (std::size_t j = 0; j < n; ++j) {

@@ -25,8 +25,11 @@ struct BlendedPolyline {
 };
 
 /// \brief Rounds the corners of `waypoints` (at least two, consecutive ones distinct) so that no point of
-/// the path is farther than `max_deviation` (rad, Euclidean) from the polyline. Each arc uses at most half of
-/// each adjacent segment, so arcs never overlap.
-BlendedPolyline blendPolyline(const std::vector<JointVector>& waypoints, double max_deviation);
+/// the path near node k is farther than `deviation[k]` (rad, Euclidean) from the polyline; a deviation <= 0
+/// makes node k a stop. `deviation` has one entry per waypoint (the ends' are ignored). Each corner first takes
+/// the blend length its deviation allows, up to the whole of both adjacent segments; where two corners want
+/// more of a segment than it has, both are scaled down in proportion, so arcs never overlap and a corner with
+/// a small deviation leaves its neighbour the rest of the segment.
+BlendedPolyline blendPolyline(const std::vector<JointVector>& waypoints, const std::vector<double>& deviation);
 
 }  // namespace puma_blocks::detail

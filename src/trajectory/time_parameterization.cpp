@@ -8,6 +8,7 @@
 #include "joint_vector_math.h"
 #include "polyline_blend.h"
 #include "puma_blocks/common/input_error.h"
+#include "phase_plane.h"
 #include "rate_limits.h"
 
 namespace puma_blocks {
@@ -69,68 +70,112 @@ void appendFunction(TimedPath& path, const std::shared_ptr<const FunctionCurve>&
   path.append(curve, MotionProfile::fromNodeRates(curve->length(), rates));
 }
 
-// Corner speeds of a blended polyline: the largest each node allows (arc or line limits), then lowered
-// by a forward pass (reachable from the start) and a backward pass (able to stop at the end).
-std::vector<double> cornerRates(const detail::BlendedPolyline& polyline, const std::vector<detail::RateLimits>& lines,
-                                const JointLimits& limits) {
-  const std::size_t n = lines.size();
-  std::vector<double> rate(n + 1, 0.0);
-  for (std::size_t k = 1; k < n; ++k) {
-    if (polyline.stops[k]) continue;
-    rate[k] = std::min(lines[k - 1].rate, lines[k].rate);
-    if (polyline.arcs[k])
-      rate[k] = std::min(rate[k], detail::cruiseRateLimit(polyline.arcs[k]->bounds(), limits.velocity,
-                                                          limits.acceleration));
-  }
-  auto reachable = [&](double from_rate, std::size_t line) {
-    return std::sqrt(from_rate * from_rate + 2.0 * lines[line].accel * polyline.trimmed_lines[line]->length());
-  };
-  for (std::size_t k = 1; k <= n; ++k) rate[k] = std::min(rate[k], reachable(rate[k - 1], k - 1));
-  for (std::size_t k = n; k-- > 0;) rate[k] = std::min(rate[k], reachable(rate[k + 1], k));
-  return rate;
-}
+// Where the pieces of a run went in time: per waypoint, the instant it is passed (no arc) or its arc's interval.
+struct NodeTimes {
+  std::vector<double> t0, t1;  // equal where the node has no arc
+  std::vector<double> deviation;  // per node: of its arc, 0 if none
+};
 
-void appendBlended(TimedPath& path, const std::vector<JointVector>& waypoints, double max_deviation,
-                   const JointLimits& limits) {
-  const detail::BlendedPolyline polyline = detail::blendPolyline(waypoints, max_deviation);
+// Rounds the corners of the polyline (per-node deviations) and times it as one motion along the phase plane.
+NodeTimes appendBlended(TimedPath& path, const std::vector<JointVector>& waypoints,
+                        const std::vector<double>& deviation, const JointLimits& limits) {
+  const detail::BlendedPolyline polyline = detail::blendPolyline(waypoints, deviation);
   const std::size_t n = polyline.full_lines.size();
-  std::vector<detail::RateLimits> lines;
-  for (const auto& line : polyline.full_lines)
-    lines.push_back(detail::lineRateLimits(line->bounds(), limits.velocity, limits.acceleration));
-  const std::vector<double> rate = cornerRates(polyline, lines, limits);
+  // The chain: line 0, arc 1, line 1, ..., line n - 1; lines squeezed to nothing between two arcs are left out.
+  std::vector<std::shared_ptr<const PathCurve>> curves;
+  std::vector<bool> stops;
+  std::vector<std::size_t> arc_curve(n + 1, 0), line_curve(n, 0);
   for (std::size_t j = 0; j < n; ++j) {
-    if (j > 0 && polyline.arcs[j])
-      path.append(polyline.arcs[j], MotionProfile::cruise(polyline.arcs[j]->length(), rate[j]));
+    if (j > 0 && polyline.arcs[j]) {
+      arc_curve[j] = curves.size();
+      curves.push_back(polyline.arcs[j]);
+      stops.push_back(false);
+    }
     const auto& line = polyline.trimmed_lines[j];
-    // A line squeezed to nothing between two arcs carries no motion (and its direction would be noise).
-    if (line->length() <= kDuplicateWaypoint && j > 0 && j + 1 < n) continue;
-    path.append(line, MotionProfile::transition(line->length(), rate[j], rate[j + 1], lines[j].rate, lines[j].accel));
+    line_curve[j] = curves.size();
+    if (line->length() <= kDuplicateWaypoint && polyline.arcs[j] && polyline.arcs[j + 1]) continue;
+    curves.push_back(line);
+    stops.push_back(polyline.stops[j] && !polyline.arcs[j]);
   }
+  stops.push_back(true);
+  const std::vector<MotionProfile> profiles =
+      detail::timeCurveChain(curves, stops, limits.velocity, limits.acceleration);
+  std::vector<double> start(curves.size() + 1);
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    start[c] = path.duration();
+    path.append(curves[c], profiles[c]);
+  }
+  start[curves.size()] = path.duration();
+
+  NodeTimes times;
+  times.t0.assign(n + 1, 0.0);
+  times.t1.assign(n + 1, 0.0);
+  times.deviation.assign(n + 1, 0.0);
+  for (std::size_t k = 0; k <= n; ++k) {
+    if (k > 0 && k < n && polyline.arcs[k]) {
+      times.t0[k] = start[arc_curve[k]];
+      times.t1[k] = start[arc_curve[k] + 1];
+      times.deviation[k] = deviation[k];
+    } else {
+      // The node is passed where the line leaving it starts (or, for the last, where the path ends).
+      times.t0[k] = times.t1[k] = k < n ? start[line_curve[k]] : start[curves.size()];
+    }
+  }
+  return times;
 }
 
-// Times the linear segments [first, last] as one run: rest-to-rest per segment, or blended.
+// Times the linear segments [first, last] as one run: rest-to-rest per segment, or blended. Fills the times of
+// each segment (arcs at its ends included) and the blends.
 void appendLinearRun(TimedPath& path, const std::vector<PathSegment>& segments, std::size_t first, std::size_t last,
-                     bool blend, const TimingOptions& options, const JointLimits& limits) {
+                     bool blend, const TimingOptions& options, const JointLimits& limits, Trajectory& out) {
   std::vector<JointVector> waypoints{segments[first].linear->from};
+  std::vector<double> deviation{0.0};
+  std::vector<std::size_t> end_node;  // per segment of the run: the waypoint it ends at
   for (std::size_t k = first; k <= last; ++k) {
     if (k > first)
       requireContinuity(segments, k, segments[k - 1].linear->to, segments[k].linear->from,
                         options.continuity_tolerance);
     const JointVector& to = segments[k].linear->to;
-    if ((detail::toEigen(to) - detail::toEigen(waypoints.back())).norm() > kDuplicateWaypoint)
+    const double wanted = segments[k].blend_deviation < 0.0 ? options.max_deviation : segments[k].blend_deviation;
+    if ((detail::toEigen(to) - detail::toEigen(waypoints.back())).norm() > kDuplicateWaypoint) {
       waypoints.push_back(to);
+      deviation.push_back(wanted);
+    } else {
+      deviation.back() = std::min(deviation.back(), wanted);
+    }
+    end_node.push_back(waypoints.size() - 1);
   }
+  auto record = [&](const std::vector<double>& t0, const std::vector<double>& t1) {
+    std::size_t from = 0;
+    for (std::size_t k = first; k <= last; ++k) {
+      const std::size_t to = end_node[k - first];
+      out.segment_times[k] = {t0[from], t1[to]};
+      from = to;
+    }
+  };
   if (waypoints.size() < 2) {
     // Nothing moves: keep a zero-duration piece so the span still has a configuration.
     path.append(std::make_shared<LineCurve>(waypoints.front(), waypoints.front()), MotionProfile::cruise(0.0, 0.0));
+    const std::vector<double> t(1, path.duration());
+    record(t, t);
     return;
   }
   if (blend && waypoints.size() > 2) {
-    appendBlended(path, waypoints, options.max_deviation, limits);
+    const NodeTimes times = appendBlended(path, waypoints, deviation, limits);
+    record(times.t0, times.t1);
+    for (std::size_t k = first; k < last; ++k) {
+      const std::size_t node = end_node[k - first];
+      if (times.deviation[node] > 0.0 && (k + 1 > last || end_node[k + 1 - first] != node))
+        out.blends.push_back({static_cast<int>(k), times.t0[node], times.t1[node], times.deviation[node]});
+    }
     return;
   }
-  for (std::size_t j = 0; j + 1 < waypoints.size(); ++j)
+  std::vector<double> t{path.duration()};
+  for (std::size_t j = 0; j + 1 < waypoints.size(); ++j) {
     appendLine(path, std::make_shared<LineCurve>(waypoints[j], waypoints[j + 1]), limits);
+    t.push_back(path.duration());
+  }
+  record(t, t);
 }
 
 // The last segment of the run starting at `first`: with blending, linear segments chained by
@@ -157,6 +202,8 @@ Trajectory timeParameterize(const std::vector<PathSegment>& segments, const Kine
     return empty;
   }
   std::vector<Trajectory::Span> spans;
+  Trajectory timing;  // collects the segment times and blends
+  timing.segment_times.assign(segments.size(), {});
   JointVector previous_end{};
   for (std::size_t first = 0; first < segments.size();) {
     const std::size_t last = runEnd(segments, first, options.blend);
@@ -171,7 +218,7 @@ Trajectory timeParameterize(const std::vector<PathSegment>& segments, const Kine
       start = segments[first].linear->from;
       end = segments[last].linear->to;
       if (first > 0) requireContinuity(segments, first, previous_end, start, options.continuity_tolerance);
-      appendLinearRun(*path, segments, first, last, options.blend, options, joint_limits);
+      appendLinearRun(*path, segments, first, last, options.blend, options, joint_limits, timing);
     } else {
       auto curve = std::make_shared<FunctionCurve>(segments[first].q, std::string(kSource) + ": " +
                                                                           segmentName(segments, first),
@@ -179,14 +226,19 @@ Trajectory timeParameterize(const std::vector<PathSegment>& segments, const Kine
       start = curve->at(0.0).q;
       end = curve->at(1.0).q;
       if (first > 0) requireContinuity(segments, first, previous_end, start, options.continuity_tolerance);
+      const double t0 = path->duration();
       appendFunction(*path, curve, joint_limits);
+      timing.segment_times[first] = {t0, path->duration()};
     }
     span.t1 = path->duration();
     spans.push_back(span);
     previous_end = end;
     first = last + 1;
   }
-  return sampleTrajectory(path, std::move(spans), options.dt);
+  Trajectory out = sampleTrajectory(path, std::move(spans), options.dt);
+  out.segment_times = std::move(timing.segment_times);
+  out.blends = std::move(timing.blends);
+  return out;
 }
 
 }  // namespace puma_blocks

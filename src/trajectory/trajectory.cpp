@@ -59,7 +59,10 @@ Trajectory sampleTrajectory(std::shared_ptr<const TimedPath> path, std::vector<T
 }
 
 Trajectory resample(const Trajectory& trajectory, double dt) {
-  return sampleTrajectory(trajectory.path, trajectory.spans, dt);
+  Trajectory out = sampleTrajectory(trajectory.path, trajectory.spans, dt);
+  out.segment_times = trajectory.segment_times;
+  out.blends = trajectory.blends;
+  return out;
 }
 
 std::vector<JointVector> samplePath(const Trajectory& trajectory, double max_step) {

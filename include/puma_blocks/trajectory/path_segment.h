@@ -37,6 +37,9 @@ struct PathSegment {
   /// with the next (linear) segment may be blended. Ignored without blending (every segment is then
   /// rest-to-rest). polylineSegments() clears it on every segment but the last.
   bool rest_at_end = true;
+  /// With blending: the largest deviation (rad, Euclidean joint-space distance from the polyline) of the arc
+  /// that rounds the corner at this segment's end; negative: TimingOptions::max_deviation; 0: stop there.
+  double blend_deviation = -1.0;
 };
 
 /// \brief A straight joint-space segment from `from` to `to`.

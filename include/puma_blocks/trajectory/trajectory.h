@@ -29,6 +29,21 @@ struct Trajectory {
   /// instant closer than dt/1000 to a span boundary is dropped in favour of the boundary).
   std::vector<TrajectoryPoint> points;
   std::vector<Span> spans;
+  /// \brief When one input segment of timeParameterize() is traversed, s. With blending the interval includes
+  /// the arcs that round its ends, so the intervals of two blended neighbours overlap over their arc.
+  struct SegmentTime {
+    double t0 = 0.0, t1 = 0.0;
+  };
+  /// One per input segment, in order (empty for a trajectory not made by timeParameterize()).
+  std::vector<SegmentTime> segment_times;
+  /// \brief A blend arc: it rounds the corner at the end of input segment `segment` over [t0, t1], and stays
+  /// within `deviation` (rad, Euclidean) of the polyline.
+  struct Blend {
+    int segment = -1;
+    double t0 = 0.0, t1 = 0.0;
+    double deviation = 0.0;
+  };
+  std::vector<Blend> blends;
   /// The continuous trajectory the samples come from (null for a default-constructed Trajectory).
   std::shared_ptr<const TimedPath> path;
 
