@@ -52,7 +52,7 @@ TEST(TaskSolver, SameSeedGivesTheSameTrajectory) {
 
 // The files written from a solve carry its trajectory exactly: solution.json's points (written as text, not
 // through nlohmann::json) read back to the same doubles, and trajectory.csv is what printf's "%.6f" and "%.12f"
-// give (it is written with std::to_chars).
+// give (it is written with std::to_chars), with the velocities and accelerations after the positions.
 TEST(TaskSolver, TheSolutionFilesCarryTheTrajectoryExactly) {
   const Fixture f = load("seed-3-scattered");
   const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
@@ -64,18 +64,27 @@ TEST(TaskSolver, TheSolutionFilesCarryTheTrajectoryExactly) {
   ASSERT_EQ(points.size(), r.trajectory.points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     ASSERT_EQ(points[i].at("t").get<double>(), r.trajectory.points[i].t) << "point " << i;
-    for (std::size_t k = 0; k < kDof; ++k)
+    for (std::size_t k = 0; k < kDof; ++k) {
       ASSERT_EQ(points[i].at("q").at(k).get<double>(), r.trajectory.points[i].q[k]) << "point " << i;
+      ASSERT_EQ(points[i].at("qd").at(k).get<double>(), r.trajectory.points[i].qd[k]) << "point " << i;
+      ASSERT_EQ(points[i].at("qdd").at(k).get<double>(), r.trajectory.points[i].qdd[k]) << "point " << i;
+    }
   }
   std::istringstream csv(trajectoryCsv(r));
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "t,q1,q2,q3,q4,q5,q6");
+  EXPECT_EQ(line, "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd1,qdd2,qdd3,qdd4,qdd5,qdd6");
   for (const TrajectoryPoint& p : r.trajectory.points) {
     ASSERT_TRUE(std::getline(csv, line));
-    char expected[256];
-    std::snprintf(expected, sizeof expected, "%.6f,%.12f,%.12f,%.12f,%.12f,%.12f,%.12f", p.t, p.q[0], p.q[1], p.q[2],
-                  p.q[3], p.q[4], p.q[5]);
+    char number[64];
+    std::snprintf(number, sizeof number, "%.6f", p.t);
+    std::string expected = number;
+    for (const JointVector* v : {&p.q, &p.qd, &p.qdd})
+      for (double x : *v) {
+        // A value that prints as zero is written without a sign.
+        std::snprintf(number, sizeof number, ",%.12f", std::abs(x) < 5e-13 ? 0.0 : x);
+        expected += number;
+      }
     ASSERT_EQ(line, expected);
   }
   EXPECT_FALSE(std::getline(csv, line));

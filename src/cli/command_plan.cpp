@@ -51,6 +51,7 @@ int runPlan(const std::vector<std::string>& args) {
       ("time-limit", po::value<double>(), "planning time limit in seconds (default: the scenario's)")
       ("seed", po::value<std::uint64_t>(), "random seed (default: the scenario's)")
       ("no-simplify", "keep the planner's raw path (no shortcutting)")
+      ("attempts", po::value<int>(), "planner runs, each simplified, the shortest path kept (default 1)")
       ("json", "print the result as JSON")
       ("scenario", po::value<std::string>(), "scenario file");
   po::positional_options_description positional;
@@ -59,7 +60,7 @@ int runPlan(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "plan",
                      "SCENARIO --from Q1..Q6 --to Q1..Q6 [--deg] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--no-simplify] [--json]",
+                     "[--seed N] [--attempts N] [--no-simplify] [--json]",
                      "Plans one collision-free motion on the scenario's scene (blocks where the file puts them).\n"
                      "Exit 0 solved, 1 not solved in time, 2 bad input.\nPlanners: " + joinedPlannerNames(),
                      options);

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "command.h"
 #include "options.h"
@@ -20,13 +22,25 @@ namespace puma_blocks::cli {
 
 namespace {
 
+double ratio(double duration, double bound) { return bound > 0.0 ? duration / bound : 0.0; }
+
 void printMoves(const TaskResult& r) {
-  std::printf("\n  #  block     from                    to                      onto      plan ms   path rad\n");
+  std::printf("\n  #  block     from                    to                      onto      plan ms  joint rad  tool m"
+              "  motion s  bound s  ratio  clear mm\n");
   for (const MoveRecord& m : r.moves) {
-    std::printf("%3d  %-8s  (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %-8s %8.2f %10.3f\n", m.index + 1,
-                m.block.c_str(), m.from.x(), m.from.y(), m.from.z(), m.to.x(), m.to.y(), m.to.z(), m.onto.c_str(),
-                m.planning_time_s * 1e3, m.path_length);
+    double joint = 0.0, tool = 0.0, clearance = std::numeric_limits<double>::infinity();
+    for (const MotionRecord& x : m.motions) {
+      joint += x.joint_length;
+      tool += x.tool_length;
+      if (x.planner != "tool-line") clearance = std::min(clearance, x.min_clearance);
+    }
+    std::printf("%3d  %-8s  (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %-8s %7.2f %10.3f %7.3f %9.2f %8.2f %6.2f %9.1f\n",
+                m.index + 1, m.block.c_str(), m.from.x(), m.from.y(), m.from.z(), m.to.x(), m.to.y(), m.to.z(),
+                m.onto.c_str(), m.planning_time_s * 1e3, joint, tool, m.duration_s, m.bound_s,
+                ratio(m.duration_s, m.bound_s), std::isfinite(clearance) ? clearance * 1e3 : 0.0);
   }
+  if (r.home_duration_s > 0.0)
+    std::printf("     home%91.2f %8.2f %6.2f\n", r.home_duration_s, r.home_bound_s, ratio(r.home_duration_s, r.home_bound_s));
 }
 
 void printSummary(const TaskResult& r, const TaskOptions& o) {
@@ -34,14 +48,17 @@ void printSummary(const TaskResult& r, const TaskOptions& o) {
               r.solved ? "solved" : "FAILED", r.moves.size(), r.lower_bound, o.strategy.c_str(),
               o.plan.planner.c_str(), static_cast<unsigned long long>(o.plan.seed));
   if (!r.solved) std::printf("reason: %s\n", r.failure.c_str());
-  std::printf("planning time %.1f ms (grasps %.1f ms), trajectory %.2f s, minimum clearance %.1f mm\n",
-              r.timing.planning_s * 1e3, r.timing.grasps_s * 1e3, r.trajectory.duration(), r.min_clearance * 1e3);
+  std::printf("motion %.2f s, rest-to-rest lower bound %.2f s (%.2fx), %s timing, minimum clearance %.1f mm "
+              "(margin %.1f mm)\n",
+              r.duration_s, r.bound_s, ratio(r.duration_s, r.bound_s), o.timing.blend ? "blended" : "stop",
+              r.min_clearance * 1e3, o.margin * 1e3);
+  std::printf("planning time %.1f ms (grasps %.1f ms)\n", r.timing.planning_s * 1e3, r.timing.grasps_s * 1e3);
   std::printf("wall time %.1f ms: strategy %.2f, grasps %.1f (scenes %.1f, IK %.1f, straight segments %.1f), "
-              "planning %.1f, timing %.1f, re-check %.1f (%llu bounds, %llu states)\n",
+              "planning %.1f, timing %.1f, re-check %.1f (%llu bounds, %llu states, %d blends reduced)\n",
               r.timing.total_s * 1e3, r.timing.strategy_s * 1e3, r.timing.grasps_s * 1e3, r.timing.scenes_s * 1e3,
               r.timing.ik_s * 1e3, r.timing.tool_lines_s * 1e3, r.timing.planning_s * 1e3, r.timing.timing_s * 1e3,
               r.timing.check_s * 1e3, static_cast<unsigned long long>(r.recheck_bounds),
-              static_cast<unsigned long long>(r.checked_states));
+              static_cast<unsigned long long>(r.checked_states), r.blends_reduced);
 }
 
 // The outermost folder of `dir` that does not exist yet ("" when `dir` exists).
@@ -66,6 +83,24 @@ void removeCreatedFolders(const std::filesystem::path& created) {
   std::filesystem::remove_all(created, ec);
 }
 
+/// Planner runs per transfer by default. On the seed's five-block scene two runs gave a trajectory under 1 %
+/// shorter than one run (89.6 s against 90.3 s) for 2.4 times the planning: more attempts are an option.
+constexpr int kSolveAttempts = 1;
+
+TimingOptions timingFrom(const po::variables_map& vm) {
+  TimingOptions t = taskTiming();
+  const std::string mode = vm["timing"].as<std::string>();
+  if (mode != "blend" && mode != "stop") throw UsageError("--timing: expected blend or stop, got '" + mode + "'");
+  t.blend = mode == "blend";
+  t.max_deviation = vm["max-deviation"].as<double>();
+  if (!(std::isfinite(t.max_deviation) && t.max_deviation > 0.0))
+    throw UsageError("--max-deviation: expected a positive number of radians, got " + std::to_string(t.max_deviation));
+  t.dt = vm["sample-period"].as<double>();
+  if (!(std::isfinite(t.dt) && t.dt >= 1e-4 && t.dt <= 1.0))
+    throw UsageError("--sample-period: expected seconds in [0.0001, 1], got " + std::to_string(t.dt));
+  return t;
+}
+
 }  // namespace
 
 int runSolve(const std::vector<std::string>& args) {
@@ -77,6 +112,16 @@ int runSolve(const std::vector<std::string>& args) {
       ("param", po::value<std::vector<std::string>>()->composing(), "planner parameter K=V (repeatable)")
       ("time-limit", po::value<double>(), "planning time limit per transfer, seconds (default: the scenario's)")
       ("seed", po::value<std::uint64_t>(), "random seed (default: the scenario's)")
+      ("attempts", po::value<int>()->default_value(kSolveAttempts),
+       "planner runs per transfer, each simplified, the shortest path kept")
+      ("timing", po::value<std::string>()->default_value("blend"),
+       "blend: stop only at the start, each grasp and release, and the end, corners rounded; stop: rest-to-rest "
+       "at every waypoint (the old timing, for comparison)")
+      ("max-deviation", po::value<double>()->default_value(kTaskMaxDeviation),
+       "largest distance of a blend from the planned path, rad (joint space)")
+      ("margin", po::value<double>()->default_value(TaskOptions{}.margin),
+       "clearance kept from the obstacles, the table and other blocks outside the straight tool lines, m")
+      ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
       ("out", po::value<std::string>(), "write DIR/solution.json and DIR/trajectory.csv")
       ("html", po::value<std::string>(), "write a self-contained 3D view of the solution (HTML) to this file")
       ("quiet", "print only the summary")
@@ -87,7 +132,8 @@ int runSolve(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "solve",
                      "SCENARIO [--strategy optimal|seed|table] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--out DIR] [--html FILE.html] [--quiet]",
+                     "[--seed N] [--attempts N] [--timing blend|stop] [--max-deviation R] [--margin M] [--sample-period S] "
+                     "[--out DIR] [--html FILE.html] [--quiet]",
                      "Builds the scenario's goal tower: decides the moves, plans every motion, times the trajectory and\n"
                      "re-checks it. Exit 0 solved, 1 not solved (the failing move is reported), 2 bad input.",
                      options);
@@ -99,6 +145,10 @@ int runSolve(const std::vector<std::string>& args) {
   if (task.strategy != "optimal" && task.strategy != "seed" && task.strategy != "table")
     throw UsageError("--strategy: expected optimal, seed or table, got '" + task.strategy + "'");
   task.plan = planOptionsFrom(vm, scene);
+  task.timing = timingFrom(vm);
+  task.margin = vm["margin"].as<double>();
+  if (!(std::isfinite(task.margin) && task.margin >= 0.0))
+    throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));
   task.limits = loadKinematicLimits(defaultLimitsPath());
   const std::string out = vm.count("out") ? vm["out"].as<std::string>() : "";
   // The folder is made now so that an unwritable one fails before minutes of planning.

@@ -33,6 +33,10 @@ PlanOptions planOptionsFrom(const po::variables_map& vm, const Scene& scene) {
   o.seed = vm.count("seed") ? vm["seed"].as<std::uint64_t>() : scenario.planning.seed;
   o.params = scenario.planning.params;
   o.simplify = vm.count("no-simplify") == 0;  // only plan offers --no-simplify
+  if (vm.count("attempts")) {
+    o.attempts = vm["attempts"].as<int>();
+    if (o.attempts < 1) throw UsageError("--attempts: expected a whole number >= 1, got " + std::to_string(o.attempts));
+  }
   if (vm.count("param")) {
     for (const std::string& kv : vm["param"].as<std::vector<std::string>>()) {
       const auto eq = kv.find('=');

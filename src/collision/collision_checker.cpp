@@ -78,6 +78,7 @@ struct WorldShape {
   std::string name;
   Primitive primitive;              // as the scene has it (distances)
   Primitive padded;                 // inflated by the padding: what the narrow phase tests
+  double padding = 0.0;             // its own (CollisionOptions::object_padding, else padding)
   Pose pose = Pose::Identity();
   Pose to_local = Pose::Identity();  // pose.inverse()
   PlacedPrimitive placed{};         // `padded` at `pose`
@@ -183,7 +184,9 @@ struct CollisionChecker::Impl {
   Scenario scenario;
   WorldState world;
   Pose base = Pose::Identity();
-  double padding = 0.0;
+  double padding = 0.0;       // world objects
+  double self_padding = 0.0;  // self pairs
+  std::vector<std::pair<ObjectId, double>> object_padding;
   std::vector<MovingShape> moving;
   std::vector<MovingBall> balls;  // every moving shape's cover, by shape
   std::vector<WorldShape> fixed_world;
@@ -254,7 +257,7 @@ struct CollisionChecker::Impl {
 
   // The shape as the second of a self pair tests it: inflated by the padding.
   const PlacedPrimitive& placedPadded(Scratch& s, std::size_t i) const {
-    if (padding == 0.0) return placed(s, i);
+    if (self_padding == 0.0) return placed(s, i);
     const std::uint64_t bit = std::uint64_t{1} << i;
     if (!(s.is_placed_padded & bit)) {
       place(s, i, moving[i].padded, s.placed_padded[i]);
@@ -334,7 +337,7 @@ void CollisionChecker::Impl::addMovingShapes() {
     m.primitive = r.primitive;
     setFrame(*robot, r.link, r.origin, m);
     m.radius = r.radius;
-    m.padded = collision_detail::inflated(m.primitive, padding);
+    m.padded = collision_detail::inflated(m.primitive, self_padding);
     m.padded_radius = collision_detail::boundingRadius(m.padded);
     m.fixed = robot->drivingJoint(r.link) < 0;
     moving.push_back(m);
@@ -347,7 +350,7 @@ void CollisionChecker::Impl::addMovingShapes() {
     m.primitive = Primitive{Geometry::Type::Cylinder, Eigen::Vector3d(scenario.block_radius, scenario.block_height, 0)};
     setFrame(*robot, m.link, world.held_in_tool, m);
     m.radius = collision_detail::boundingRadius(m.primitive);
-    m.padded = collision_detail::inflated(m.primitive, padding);
+    m.padded = collision_detail::inflated(m.primitive, self_padding);
     m.padded_radius = collision_detail::boundingRadius(m.padded);
     moving.push_back(m);
   }
@@ -364,7 +367,10 @@ void CollisionChecker::Impl::addWorldShapes() {
     w.id = id;
     w.name = std::move(name);
     w.primitive = primitive;
-    w.padded = collision_detail::inflated(primitive, padding);
+    w.padding = padding;
+    for (const auto& [object, own] : object_padding)
+      if (object == id) w.padding = own;
+    w.padded = collision_detail::inflated(primitive, w.padding);
     w.pose = to_base * world_pose;
     w.to_local = w.pose.inverse();
     collision_detail::place(w.padded, w.pose, w.placed);
@@ -467,7 +473,7 @@ void CollisionChecker::Impl::testFixedPairs() {
 void CollisionChecker::Impl::addCoverBalls() {
   for (MovingShape& m : moving) {
     m.ball_begin = static_cast<std::uint16_t>(balls.size());
-    for (const collision_detail::CoverBall& b : collision_detail::ballCover(m.primitive, padding)) {
+    for (const collision_detail::CoverBall& b : collision_detail::ballCover(m.primitive, self_padding)) {
       const double offset = b.centre.norm();  // from the shape's centre
       m.cover = std::max(m.cover, offset + b.radius);
       m.padded_cover = std::max(m.padded_cover, offset + b.padded_radius);
@@ -599,7 +605,7 @@ double CollisionChecker::Impl::nearestWorld(Scratch& s, std::string* robot_name,
     if (lowerBound(p) >= best) return;
     const double d = std::max(0.0, collision_detail::distance(moving[p.a].primitive, shapePose(s, p.a),
                                                               fixed_world[p.b].primitive, fixed_world[p.b].pose) -
-                                       padding);
+                                       fixed_world[p.b].padding);
     if (d < best) {
       best = d;
       best_pair = &p;
@@ -630,6 +636,14 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, cons
     throw InputError("CollisionOptions", "padding",
                      "is " + std::to_string(options.padding) + "; expected a finite distance >= 0 (metres)");
   impl_->padding = options.padding;
+  for (const auto& [object, own] : options.object_padding)
+    if (!(std::isfinite(own) && own >= 0.0))
+      throw InputError("CollisionOptions", "object_padding",
+                       "has " + std::to_string(own) + "; expected a finite distance >= 0 (metres)");
+  impl_->object_padding = options.object_padding;
+  impl_->self_padding = options.self_padding < 0.0 ? options.padding : options.self_padding;
+  if (!std::isfinite(impl_->self_padding))
+    throw InputError("CollisionOptions", "self_padding", "expected a finite distance (metres; negative: padding)");
   impl_->robot = std::move(robot);
   impl_->scenario = scenario;
   impl_->world = world;

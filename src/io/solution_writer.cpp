@@ -21,7 +21,8 @@ Json point(const Eigen::Vector3d& p) { return Json::array({p.x(), p.y(), p.z()})
 Json motionJson(const MotionRecord& m) {
   Json j = {{"kind", m.kind},           {"planner", m.planner},         {"status", m.status},
             {"planning_time_s", m.planning_time_s}, {"path_length", m.path_length}, {"t_start", m.t_start},
-            {"t_end", m.t_end}};
+            {"t_end", m.t_end},     {"joint_length_rad", m.joint_length}, {"tool_length_m", m.tool_length},
+            {"min_clearance_m", m.min_clearance}};
   if (!m.message.empty()) j["message"] = m.message;
   return j;
 }
@@ -33,7 +34,9 @@ Json movesJson(const TaskResult& r) {
     for (const MotionRecord& x : m.motions) motions.push_back(motionJson(x));
     moves.push_back({{"index", m.index}, {"block", m.block}, {"from", point(m.from)}, {"to", point(m.to)},
                      {"onto", m.onto}, {"t_start", m.t_start}, {"t_end", m.t_end},
-                     {"planning_time_s", m.planning_time_s}, {"path_length", m.path_length}, {"motions", motions}});
+                     {"planning_time_s", m.planning_time_s}, {"path_length", m.path_length},
+                     {"duration_s", m.duration_s}, {"lower_bound_s", m.bound_s},
+                     {"ratio", m.bound_s > 0.0 ? m.duration_s / m.bound_s : 0.0}, {"motions", motions}});
   }
   return moves;
 }
@@ -42,7 +45,12 @@ Json movesJson(const TaskResult& r) {
 Json trajectoryJson(const RobotModel& robot, const TaskResult& r) {
   Json names = Json::array();
   for (const Joint& j : robot.joints()) names.push_back(j.name);
-  return {{"joint_names", names}, {"duration_s", r.trajectory.duration()}, {"points", Json::array()}};
+  return {{"joint_names", names},
+          {"duration_s", r.trajectory.duration()},
+          {"lower_bound_s", r.bound_s},
+          {"ratio", r.bound_s > 0.0 ? r.duration_s / r.bound_s : 0.0},
+          {"home", {{"duration_s", r.home_duration_s}, {"lower_bound_s", r.home_bound_s}}},
+          {"points", Json::array()}};
 }
 
 // A double as JSON: the shortest text that reads back to the same value (std::to_chars), null when not
@@ -57,21 +65,27 @@ void appendNumber(std::string& out, double v) {
   out.append(text, written.ptr);
 }
 
-// [{"t": t, "q": [q1, ..., q6]}, ...]. Thousands of points: built as nlohmann::json objects and dumped they
+// [{"t": t, "q": [q1, ..., q6], "qd": [...], "qdd": [...]}, ...]. Thousands of points: built as nlohmann::json objects and dumped they
 // took ~20 ms (an allocation per node), as text ~2 ms.
 std::string pointsJson(const TaskResult& r) {
   std::string out = "[";
-  out.reserve(r.trajectory.points.size() * 140);
+  out.reserve(r.trajectory.points.size() * 400);
   for (std::size_t i = 0; i < r.trajectory.points.size(); ++i) {
     const TrajectoryPoint& p = r.trajectory.points[i];
     out += i ? ",{\"t\":" : "{\"t\":";
     appendNumber(out, p.t);
-    out += ",\"q\":[";
-    for (std::size_t j = 0; j < kDof; ++j) {
-      if (j) out += ',';
-      appendNumber(out, p.q[j]);
-    }
-    out += "]}";
+    const auto vector = [&out](const char* key, const JointVector& v) {
+      out += key;
+      for (std::size_t j = 0; j < kDof; ++j) {
+        if (j) out += ',';
+        appendNumber(out, v[j]);
+      }
+      out += ']';
+    };
+    vector(",\"q\":[", p.q);
+    vector(",\"qd\":[", p.qd);
+    vector(",\"qdd\":[", p.qdd);
+    out += '}';
   }
   out += "]";
   return out;
@@ -101,6 +115,11 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
     blocks.push_back({{"name", scenario.blocks[i].name}, {"position", point(r.final_positions[i])}});
   j["final"] = {{"blocks", blocks}};
   j["min_clearance_m"] = r.min_clearance;
+  j["margin_m"] = options.margin;
+  j["timing_mode"] = options.timing.blend ? "blend" : "stop";
+  j["max_deviation_rad"] = options.timing.max_deviation;
+  j["sample_period_s"] = options.timing.dt;
+  j["blends_reduced"] = r.blends_reduced;
   j["checked_states"] = r.checked_states;
   j["recheck_bounds"] = r.recheck_bounds;
   j["timing"] = {{"total_s", r.timing.total_s},     {"planning_s", r.timing.planning_s},
@@ -123,19 +142,21 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
 
 std::string trajectoryCsv(const TaskResult& r) {
   // What "%.6f,%.12f,...\n" prints, with std::to_chars (exact, like printf; several times faster).
-  std::string out = "t,q1,q2,q3,q4,q5,q6\n";
-  out.reserve(out.size() + r.trajectory.points.size() * 112);
+  std::string out = "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd1,qdd2,qdd3,qdd4,qdd5,qdd6\n";
+  out.reserve(out.size() + r.trajectory.points.size() * 320);
   char text[64];
   const auto append = [&](double v, int precision) {
+    if (std::abs(v) < 5e-13) v = 0.0;  // no "-0.000000000000" for a joint at rest
     const auto written = std::to_chars(text, text + sizeof text, v, std::chars_format::fixed, precision);
     out.append(text, written.ptr);
   };
   for (const TrajectoryPoint& p : r.trajectory.points) {
     append(p.t, 6);
-    for (std::size_t j = 0; j < kDof; ++j) {
-      out += ',';
-      append(p.q[j], 12);
-    }
+    for (const JointVector* v : {&p.q, &p.qd, &p.qdd})
+      for (std::size_t j = 0; j < kDof; ++j) {
+        out += ',';
+        append((*v)[j], 12);
+      }
     out += '\n';
   }
   return out;

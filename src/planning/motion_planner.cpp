@@ -6,6 +6,7 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
@@ -14,7 +15,9 @@
 #include "puma_blocks/planning/arm_validity_checker.h"
 #include "puma_blocks/planning/joint_space.h"
 #include "puma_blocks/planning/ompl_logging.h"
+#include "puma_blocks/planning/partial_shortcut.h"
 #include "puma_blocks/planning/planning_setup.h"
+#include "puma_blocks/planning/seed_sequence.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -48,6 +51,140 @@ std::string describeEndpoint(const CollisionChecker& checker, const JointVector&
 void fillStates(const og::PathGeometric& path, std::vector<JointVector>& out) {
   out.clear();
   for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(toJointVector(path.getState(i)));
+}
+
+// Fixed-effort rounds of OMPL's simplifier (not a time budget, so that the result does not depend on the
+// machine's speed), repeated while a round still shortens the path by more than 1 %.
+void shorten(og::PathSimplifier& simplifier, og::PathGeometric& path) {
+  constexpr int kMaxRounds = 6;
+  constexpr double kProgress = 0.99;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    const double before = path.length();
+    simplifier.reduceVertices(path);
+    simplifier.shortcutPath(path);
+    simplifier.collapseCloseVertices(path);
+    simplifier.reduceVertices(path);
+    if (path.length() > kProgress * before) break;
+  }
+}
+
+// The seed of each attempt: the first is options.seed itself (one attempt is the single run it always was).
+std::vector<std::uint64_t> attemptSeeds(const PlanOptions& options) {
+  std::vector<std::uint64_t> seeds{options.seed};
+  for (int k = 1; k < options.attempts; ++k) seeds.push_back(deriveSeed(options.seed, static_cast<std::uint64_t>(k)));
+  return seeds;
+}
+
+// One planner run (after the endpoint checks): the straight line first if asked, else the planner, then the
+// simplification.
+PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, const JointVector& from,
+                    const JointVector& to, const PlanOptions& options, bool direct_first, PlanningSetup& setup_out) {
+  PlanResult result;
+  const PlanningSetup setup = makePlanningSetup(checker, from, to, options);
+  setup_out = setup;
+  const ob::PlannerPtr& planner = setup.planner;
+  const ob::ProblemDefinitionPtr& pdef = setup.simple->getProblemDefinition();
+  og::PathSimplifier* simplifier = setup.simple->getPathSimplifier().get();
+  const ArmMotionValidator* motion = setup.motion.get();
+
+  if (direct_first) {
+    // A straight motion that is free needs no planner, and no path is shorter.
+    ob::ScopedState<> a(setup.simple->getStateSpace()), b(setup.simple->getStateSpace());
+    fromJointVector(from, a.get());
+    fromJointVector(to, b.get());
+    const Clock::time_point t0 = Clock::now();
+    const bool free = setup.simple->getSpaceInformation()->checkMotion(a.get(), b.get());
+    result.planning_time = secondsSince(t0);
+    if (free) {
+      result.status = PlanResult::Status::Exact;
+      result.direct = true;
+      result.waypoints = {from, to};
+      result.path_length = pathLength(result.waypoints);
+      if (options.interpolate) interpolateSegment(*motion, from, to, result.dense, true);
+      result.validity_checks = setup.validity->checks();
+      result.motion_checks = motion->motionChecks();
+      result.displacement_queries = motion->displacementQueries();
+      return result;
+    }
+  }
+
+  const Clock::time_point t0 = Clock::now();
+  // Ctrl-C (requestCancel) ends the search at the planner's next termination check, like the time limit.
+  const ob::PlannerStatus status = planner->solve(ob::plannerOrTerminationCondition(
+      ob::timedPlannerTerminationCondition(options.time_limit),
+      ob::PlannerTerminationCondition([] { return cancelRequested(); })));
+  result.planning_time += secondsSince(t0);
+  if (cancelRequested()) {
+    result.status = PlanResult::Status::Failed;
+    result.message = "interrupted";
+    result.validity_checks = setup.validity->checks();
+    result.motion_checks = motion->motionChecks();
+    return result;
+  }
+
+  const bool has_path = pdef->hasSolution();
+  if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+    result.status = PlanResult::Status::Exact;
+  } else if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+    result.status = PlanResult::Status::Approximate;
+    result.solution_difference = pdef->getSolutionDifference();
+    std::ostringstream msg;
+    msg << "only an approximate solution in " << options.time_limit << " s (" << result.solution_difference
+        << " rad short of the goal)";
+    result.message = msg.str();
+  } else {
+    result.status = PlanResult::Status::Failed;
+    result.message = std::string("no solution: ") + status.asString() + " after " + std::to_string(result.planning_time) + " s";
+  }
+
+  if (has_path) {
+    auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    if (options.simplify && result.status == PlanResult::Status::Exact) {
+      const Clock::time_point t1 = Clock::now();
+      shorten(*simplifier, path);
+      result.simplify_time = secondsSince(t1);
+    }
+    fillStates(path, result.waypoints);
+    result.path_length = pathLength(result.waypoints);
+    for (std::size_t i = 1; options.interpolate && i < result.waypoints.size(); ++i)
+      interpolateSegment(*motion, result.waypoints[i - 1], result.waypoints[i], result.dense, i == 1);
+  }
+  result.validity_checks = setup.validity->checks();
+  result.motion_checks = motion->motionChecks();
+  result.displacement_queries = motion->displacementQueries();
+  return result;
+}
+
+// Partial shortcuts on the chosen path, then OMPL's simplifier again (they leave vertices a full shortcut can take).
+void partiallyShortcut(const PlanningSetup& setup, const PlanOptions& options, PlanResult& result) {
+  const Clock::time_point t0 = Clock::now();
+  const std::uint64_t checks = setup.validity->checks(), motions = setup.motion->motionChecks(),
+                      queries = setup.motion->displacementQueries();
+  std::vector<JointVector> waypoints = result.waypoints;
+  PartialShortcutOptions partial;
+  partial.iterations = options.partial_shortcuts;
+  partial.seed = deriveSeed(options.seed, 3);
+  if (partialShortcut(*setup.simple->getSpaceInformation(), waypoints, partial) > 0) {
+    og::PathGeometric path(setup.simple->getSpaceInformation());
+    ob::ScopedState<> state(setup.simple->getStateSpace());
+    for (const JointVector& q : waypoints) {
+      fromJointVector(q, state.get());
+      path.append(state.get());
+    }
+    shorten(*setup.simple->getPathSimplifier(), path);
+    fillStates(path, waypoints);
+    if (pathLength(waypoints) < result.path_length) {
+      result.waypoints = std::move(waypoints);
+      result.path_length = pathLength(result.waypoints);
+      result.dense.clear();
+      for (std::size_t i = 1; options.interpolate && i < result.waypoints.size(); ++i)
+        interpolateSegment(*setup.motion, result.waypoints[i - 1], result.waypoints[i], result.dense, i == 1);
+    }
+  }
+  result.simplify_time += secondsSince(t0);
+  result.validity_checks += setup.validity->checks() - checks;
+  result.motion_checks += setup.motion->motionChecks() - motions;
+  result.displacement_queries += setup.motion->displacementQueries() - queries;
 }
 
 }  // namespace
@@ -106,60 +243,33 @@ PlanResult planMotion(std::shared_ptr<const CollisionChecker> checker, const Joi
     return result;
   }
 
-  const PlanningSetup setup = makePlanningSetup(checker, from, to, options);
-  const ob::PlannerPtr& planner = setup.planner;
-  const ob::ProblemDefinitionPtr& pdef = setup.simple->getProblemDefinition();
-  og::PathSimplifier* simplifier = setup.simple->getPathSimplifier().get();
-  const ArmMotionValidator* motion = setup.motion.get();
-
-  const Clock::time_point t0 = Clock::now();
-  // Ctrl-C (requestCancel) ends the search at the planner's next termination check, like the time limit.
-  const ob::PlannerStatus status = planner->solve(ob::plannerOrTerminationCondition(
-      ob::timedPlannerTerminationCondition(options.time_limit),
-      ob::PlannerTerminationCondition([] { return cancelRequested(); })));
-  result.planning_time = secondsSince(t0);
-  if (cancelRequested()) {
-    result.status = PlanResult::Status::Failed;
-    result.message = "interrupted";
-    result.validity_checks = setup.validity->checks();
-    result.motion_checks = motion->motionChecks();
-    return result;
-  }
-
-  const bool has_path = pdef->hasSolution();
-  if (status == ob::PlannerStatus::EXACT_SOLUTION) {
-    result.status = PlanResult::Status::Exact;
-  } else if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
-    result.status = PlanResult::Status::Approximate;
-    result.solution_difference = pdef->getSolutionDifference();
-    std::ostringstream msg;
-    msg << "only an approximate solution in " << options.time_limit << " s (" << result.solution_difference
-        << " rad short of the goal)";
-    result.message = msg.str();
-  } else {
-    result.status = PlanResult::Status::Failed;
-    result.message = std::string("no solution: ") + status.asString() + " after " + std::to_string(result.planning_time) + " s";
-  }
-
-  if (has_path) {
-    auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-    if (options.simplify && result.status == PlanResult::Status::Exact) {
-      // Fixed-effort passes (not a time budget) so the result does not depend on the machine's speed.
-      const Clock::time_point t1 = Clock::now();
-      simplifier->reduceVertices(path);
-      simplifier->shortcutPath(path);
-      simplifier->collapseCloseVertices(path);
-      simplifier->reduceVertices(path);
-      result.simplify_time = secondsSince(t1);
+  const std::vector<std::uint64_t> seeds = attemptSeeds(options);
+  PlanningSetup best;
+  for (std::size_t attempt = 0; attempt < seeds.size(); ++attempt) {
+    PlanOptions one = options;
+    one.seed = seeds[attempt];
+    PlanningSetup setup;
+    PlanResult r = planOnce(checker, from, to, one, attempt == 0 && options.direct_first, setup);
+    const bool better = r.solved() && (!result.solved() || r.path_length < result.path_length);
+    const bool first = attempt == 0;
+    const double planning = result.planning_time + r.planning_time, simplifying = result.simplify_time + r.simplify_time;
+    const std::uint64_t checks = result.validity_checks + r.validity_checks, motions = result.motion_checks + r.motion_checks,
+                        queries = result.displacement_queries + r.displacement_queries;
+    if (first || better) {
+      result = std::move(r);
+      best = std::move(setup);
     }
-    fillStates(path, result.waypoints);
-    result.path_length = pathLength(result.waypoints);
-    for (std::size_t i = 1; options.interpolate && i < result.waypoints.size(); ++i)
-      interpolateSegment(*motion, result.waypoints[i - 1], result.waypoints[i], result.dense, i == 1);
+    result.planning_time = planning;
+    result.simplify_time = simplifying;
+    result.validity_checks = checks;
+    result.motion_checks = motions;
+    result.displacement_queries = queries;
+    result.attempts = static_cast<int>(attempt) + 1;
+    // The straight line is the shortest path there is; an interrupted or failed first attempt ends the search.
+    if (result.direct || cancelRequested() || !result.solved()) break;
   }
-  result.validity_checks = setup.validity->checks();
-  result.motion_checks = motion->motionChecks();
-  result.displacement_queries = motion->displacementQueries();
+  if (result.solved() && !result.direct && options.simplify && options.partial_shortcuts > 0)
+    partiallyShortcut(best, options, result);
   return result;
 }
 

@@ -17,12 +17,26 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Transfers are planned with this padding (see planTransfer).
-double transferPadding(const TaskContext& c) { return 0.5 * c.options->plan.max_step; }
+double transferPadding(const TaskContext& c) { return c.options->margin + 0.5 * c.options->plan.max_step; }
+
+/// Partial shortcuts per planned transfer (see PlanOptions): they take the wrist's wandering out of paths round the
+/// wall, which full shortcuts cannot.
+constexpr int kTransferPartialShortcuts = 40;
+
+/// Largest deviation (rad) of the corners between the chords of a tool line within TaskOptions::straight_height
+/// of the grasp: any point of the arm then leaves the chords by less than 0.25 mm (the arm's joint reach is
+/// below 1.25 m per rad), and the tool stays on its vertical line.
+constexpr double kStraightDeviation = 2e-4;
+/// Spacing (m of tool travel) of the inverse-kinematics samples of a tool line within the straight zone.
+constexpr double kStraightChord = 0.01;
 
 std::shared_ptr<const CollisionChecker> makeChecker(const TaskContext& c, const WorldState& world,
-                                                    double padding = 0.0) {
+                                                    double padding = 0.0, const std::vector<int>& near_blocks = {},
+                                                    double near_padding = 0.0, double self_padding = 0.0) {
   CollisionOptions options;
   options.padding = padding;
+  options.self_padding = self_padding;
+  for (int b : near_blocks) options.object_padding.push_back({ObjectId{ObjectId::Kind::Block, b}, near_padding});
   return std::make_shared<const CollisionChecker>(c.robot, *c.scenario, world, *c.self_collision, options);
 }
 
@@ -50,20 +64,59 @@ std::string formatPoint(const Eigen::Vector3d& p) {
   return s.str();
 }
 
+std::string formatMillimetres(double metres) {
+  std::ostringstream s;
+  s << metres * 1e3 << " mm";
+  return s.str();
+}
+
 PathSegment lineSegment(const std::shared_ptr<const RobotModel>& robot, const ToolLine& line, const std::string& label,
                         int move) {
   // The callable keeps the robot alive: the line refers to it.
   return functionSegment([robot, line](double s) { return line.at(s); }, label, move);
 }
 
+// For blended timing, the tool line as chords through inverse-kinematics samples, kStraightChord apart within
+// the straight zone above the grasp and one chord beyond it. The grasp end is a rest; the corners within the zone
+// may be rounded by kStraightDeviation only; the far end (where a transfer joins) by the timing's deviation.
+std::vector<PathSegment> toolChords(const ToolLine& line, bool grasp_at_end, const TaskOptions& o,
+                                    const std::string& label, int move) {
+  const double length = line.length();
+  std::vector<double> heights;  // above the grasp, m
+  for (double h = 0.0; h < std::min(o.straight_height, length) - 1e-9; h += kStraightChord) heights.push_back(h);
+  if (o.straight_height < length) heights.push_back(o.straight_height);
+  heights.push_back(length);
+  std::vector<JointVector> nodes;
+  for (std::size_t k = 0; k < heights.size(); ++k) {
+    // Ordered along the motion: towards the grasp (descend, lower) or away from it (lift, retreat).
+    const double h = grasp_at_end ? heights[heights.size() - 1 - k] : heights[k];
+    const double s = grasp_at_end ? 1.0 - h / length : h / length;
+    nodes.push_back(k == 0 ? line.qFrom() : k + 1 == heights.size() ? line.qTo() : line.at(s));
+  }
+  std::vector<PathSegment> chords;
+  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    PathSegment segment = linearSegment(nodes[k], nodes[k + 1], label, move);
+    const bool last = k + 2 == nodes.size();
+    segment.rest_at_end = last && grasp_at_end;
+    if (!last) segment.blend_deviation = kStraightDeviation;
+    chords.push_back(std::move(segment));
+  }
+  return chords;
+}
+
 PlannedMotion toolMotion(const std::shared_ptr<const RobotModel>& robot, const ToolLine& line,
-                         std::shared_ptr<const CollisionChecker> checker, const std::string& kind, int move) {
+                         std::shared_ptr<const CollisionChecker> checker, const std::string& kind, int move,
+                         const TaskOptions& options) {
   PlannedMotion m;
   m.record.kind = kind;
   m.record.planner = "tool-line";
   m.record.status = "valid";
   m.record.path_length = jointDistance(line.qFrom(), line.qTo());
-  m.segments.push_back(lineSegment(robot, line, kind, move));
+  const bool grasp_at_end = kind == "descend" || kind == "lower";
+  if (options.timing.blend)
+    m.segments = toolChords(line, grasp_at_end, options, kind, move);
+  else
+    m.segments.push_back(lineSegment(robot, line, kind, move));
   m.checker = std::move(checker);
   m.waypoints = {line.qFrom(), line.qTo()};
   return m;
@@ -139,16 +192,28 @@ ObjectId supportOf(const Scenario& scenario, const WorldState& world, int block)
 }
 
 PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const JointVector& q,
-                           const JointVector& goal, const std::string& kind, int move, bool& ok) {
+                           const JointVector& goal, const std::string& kind, int move, bool& ok,
+                           const std::vector<int>& grasp_zone) {
   PlannedMotion m;
-  m.checker = makeChecker(context, world);
+  const double margin = context.options->margin;
+  m.checker = makeChecker(context, world, margin, grasp_zone, 0.0);
+  // Clearance is measured from what the margin applies to: the blocks in the grasp zone are left out.
+  WorldState measured = world;
+  for (int b : grasp_zone)
+    for (int link = 0; link < static_cast<int>(context.robot->links().size()); ++link)
+      measured.allowed_contacts.push_back({ObjectId{ObjectId::Kind::Link, link}, ObjectId{ObjectId::Kind::Block, b}});
+  m.clearance_checker = makeChecker(context, measured);
   PlanOptions plan = context.options->plan;
   plan.seed = deriveSeed(context.options->plan.seed, context.motions_planned++);
-  plan.interpolate = false;  // the timing and the re-check work on the waypoints and the timed trajectory
+  plan.interpolate = false;
+  plan.direct_first = true;
+  plan.partial_shortcuts = kTransferPartialShortcuts;  // the timing and the re-check work on the waypoints and the timed trajectory
   // The planner checks states max_step of motion apart, so between two of them a point comes at most
   // max_step / 2 closer to anything than it is at the nearer one: planned with that padding, the path is free
   // on the unpadded scene everywhere in between (the final re-check's scene, m.checker).
-  const PlanResult r = planMotion(makeChecker(context, world, transferPadding(context)), q, goal, plan);
+  const PlanResult r = planMotion(
+      makeChecker(context, world, transferPadding(context), grasp_zone, 0.5 * plan.max_step,
+                  0.5 * plan.max_step), q, goal, plan);
   ok = r.solved();
   m.record.kind = kind;
   m.record.planner = plan.planner;
@@ -156,8 +221,12 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   m.record.planning_time_s = r.planning_time;
   m.record.path_length = r.path_length;
   m.record.message = r.message;
+  if (!ok && context.options->margin > 0.0)
+    m.record.message += " (keeping a " + formatMillimetres(context.options->margin) + " margin)";
   if (ok) {
     m.segments = polylineSegments(r.waypoints, kind, move);
+    // Blended, a transfer runs on into the tool line that follows it; only the return home ends at rest.
+    if (context.options->timing.blend && kind != "home") m.segments.back().rest_at_end = false;
     m.waypoints = r.waypoints;
   }
   return m;
@@ -182,8 +251,13 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
 
   // The pre-grasp and pre-place poses end transfers: they must be free on the padded scenes the transfers are
   // planned on.
-  const auto free_planning = makeChecker(c, world, transferPadding(c));
-  const auto carry_planning = makeChecker(c, held, transferPadding(c));
+  // The margin keeps the arm off the scene; the arm's own links, and the blocks in the grasp zone, are padded by
+  // the planner's resolution only. The block just released (the transfer starts above it) and the one to pick are in the grasp zone.
+  const double resolution = 0.5 * c.options->plan.max_step;
+  std::vector<int> pick_zone{move.block};
+  if (c.last_released >= 0) pick_zone.push_back(c.last_released);
+  const auto free_planning = makeChecker(c, world, transferPadding(c), pick_zone, resolution, resolution);
+  const auto carry_planning = makeChecker(c, held, transferPadding(c), {}, 0.0, resolution);
   plan.scenes_s = secondsSince(t0);
   plan.grasps_s = plan.scenes_s;  // the grasp searches below add theirs, including grasps checked later
 
@@ -211,7 +285,8 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
   for (std::size_t i = 0; const CheckedGrasp* next_pick = picks.at(i); ++i) {
     const CheckedGrasp& pick = *next_pick;
     bool ok = false;
-    PlannedMotion to_pick = planTransfer(c, world, q, pick.grasp.q_above, "transfer-to-pick", move.index, ok);
+    PlannedMotion to_pick =
+        planTransfer(c, world, q, pick.grasp.q_above, "transfer-to-pick", move.index, ok, pick_zone);
     plan.planning_s += to_pick.record.planning_time_s;
     if (!ok) {
       last_failure = "transfer to the pre-grasp of '" + name + "': " + to_pick.record.planner + " " +
@@ -222,21 +297,21 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
     for (std::size_t k = 0; const CheckedGrasp* next_place = places->at(k); ++k) {
       const CheckedGrasp& place = *next_place;
       PlannedMotion carry = planTransfer(c, held, pick.grasp.q_above, place.grasp.q_above, "transfer-to-place",
-                                         move.index, ok);
+                                         move.index, ok, {});
       plan.planning_s += carry.record.planning_time_s;
       if (!ok) {
         last_failure = "transfer of '" + name + "' to its pre-place pose: " + carry.record.planner + " " +
                        carry.record.status + " (" + carry.record.message + ")";
-        plan.motions = {to_pick, toolMotion(c.robot, pick.line, descend_scene, "descend", move.index),
-                        toolMotion(c.robot, pick.line.reversed(), lift_scene, "lift", move.index), carry};
+        plan.motions = {to_pick, toolMotion(c.robot, pick.line, descend_scene, "descend", move.index, *c.options),
+                        toolMotion(c.robot, pick.line.reversed(), lift_scene, "lift", move.index, *c.options), carry};
         continue;
       }
       plan.motions = {to_pick,
-                      toolMotion(c.robot, pick.line, descend_scene, "descend", move.index),
-                      toolMotion(c.robot, pick.line.reversed(), lift_scene, "lift", move.index),
+                      toolMotion(c.robot, pick.line, descend_scene, "descend", move.index, *c.options),
+                      toolMotion(c.robot, pick.line.reversed(), lift_scene, "lift", move.index, *c.options),
                       carry,
-                      toolMotion(c.robot, place.line, lower_scene, "lower", move.index),
-                      toolMotion(c.robot, place.line.reversed(), retreat_scene, "retreat", move.index)};
+                      toolMotion(c.robot, place.line, lower_scene, "lower", move.index, *c.options),
+                      toolMotion(c.robot, place.line.reversed(), retreat_scene, "retreat", move.index, *c.options)};
       plan.q_end = place.grasp.q_above;
       plan.ok = true;
       return plan;

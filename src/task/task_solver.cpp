@@ -8,12 +8,15 @@
 #include <sstream>
 
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/model/forward_kinematics.h"
+#include "puma_blocks/task/grasp_candidates.h"
 #include "puma_blocks/task/blocks_problem.h"
 #include "puma_blocks/task/strategy.h"
 #include "puma_blocks/task/pick_place.h"
 #include "puma_blocks/task/stacks.h"
 #include "puma_blocks/task/table_spots.h"
 #include "puma_blocks/task/trajectory_recheck.h"
+#include "puma_blocks/trajectory/rest_to_rest_bound.h"
 
 namespace puma_blocks {
 
@@ -62,6 +65,24 @@ struct Landing {
   std::string onto;
 };
 
+// The first collision the re-check found: in which motion, when, where.
+struct CheckFailure {
+  std::size_t motion = 0;
+  double t = 0.0;
+  JointVector q{};
+};
+
+// The sample instants at or just outside [t0, t1]: a motion's interval need not start or end on a sample.
+std::pair<double, double> sampleCover(const Trajectory& trajectory, double t0, double t1) {
+  const auto& p = trajectory.points;
+  const auto byTime = [](const TrajectoryPoint& a, double t) { return a.t < t; };
+  auto first = std::lower_bound(p.begin(), p.end(), t0 - 1e-9, byTime);
+  if (first != p.begin() && (first == p.end() || first->t > t0 + 1e-9)) --first;
+  auto last = std::lower_bound(p.begin(), p.end(), t1 - 1e-9, byTime);
+  if (last == p.end()) --last;
+  return {first->t, last->t};
+}
+
 class TaskRun {
  public:
   TaskRun(std::shared_ptr<const RobotModel> robot, const Scenario& scenario, const SelfCollisionMatrix& matrix,
@@ -86,8 +107,12 @@ class TaskRun {
   bool executeMoves(const Plan& plan, BlocksState state, JointVector& q);
   void record(int move_index, std::vector<PlannedMotion> motions);
   void timeAndCheck();
-  bool checkTrajectory();
+  void assignTimes(const std::vector<std::pair<int, int>>& ranges);
+  std::vector<CheckFailure> checkTrajectory();
+  const Trajectory::Blend* blendAt(double t) const;
   void reportCheckFailure(std::size_t motion, double t, const JointVector& q);
+  void measureMotions();
+  void measureDurations();
   void checkGoal();
 
   Scenario scenario_;
@@ -212,6 +237,7 @@ bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) 
     record(k, std::move(mp.motions));
     world_.block_positions[static_cast<std::size_t>(move.block)] = rec.to;
     applyMove(state, move);
+    context_.last_released = move.block;
     q = mp.q_end;
     if (options_.progress) {
       std::ostringstream line;
@@ -246,7 +272,9 @@ TaskResult TaskRun::run() {
   }
   if (ok && options_.return_home) {
     bool home_ok = false;
-    PlannedMotion home = planTransfer(context_, world_, q, startConfiguration(), "home", -1, home_ok);
+    std::vector<int> zone;
+    if (context_.last_released >= 0) zone.push_back(context_.last_released);
+    PlannedMotion home = planTransfer(context_, world_, q, startConfiguration(), "home", -1, home_ok, zone);
     result_.timing.planning_s += home.record.planning_time_s;
     if (home_ok) {
       record(-1, {home});
@@ -274,17 +302,60 @@ void TaskRun::timeAndCheck() {
     ranges.emplace_back(first, static_cast<int>(segments.size()) - 1);
   }
   if (segments.empty()) return;
-  TimingOptions timing = options_.timing;
-  result_.trajectory = timeParameterize(segments, options_.limits, timing);
-  // Span boundaries give each motion's times.
-  auto spanTime = [&](int segment, bool start) {
-    for (const Trajectory::Span& s : result_.trajectory.spans)
-      if (segment >= s.first_segment && segment <= s.last_segment) return start ? s.t0 : s.t1;
-    return 0.0;
-  };
+  // Blends leave the checked polyline: a corner whose arc collides is rounded less (a quarter of the deviation)
+  // and the whole trajectory timed and re-checked again, down to a stop at that corner.
+  constexpr int kMaxRepairs = 64;
+  constexpr double kSmallestDeviation = 1e-3;  // rad: below this, stop at the corner instead
+  double check_s = 0.0;
+  std::vector<CheckFailure> failures;
+  for (int repair = 0;; ++repair) {
+    result_.trajectory = timeParameterize(segments, options_.limits, options_.timing);
+    assignTimes(ranges);
+    const Clock::time_point t1 = Clock::now();
+    failures = checkTrajectory();
+    check_s += secondsSince(t1);
+    if (failures.empty() || repair == kMaxRepairs) break;
+    // Every colliding blend found in this round is reduced before the next timing.
+    std::vector<int> reduced;
+    for (const CheckFailure& f : failures) {
+      const Trajectory::Blend* blend = blendAt(f.t);
+      if (blend == nullptr || std::find(reduced.begin(), reduced.end(), blend->segment) != reduced.end()) continue;
+      double& deviation = segments[static_cast<std::size_t>(blend->segment)].blend_deviation;
+      deviation = 0.25 * blend->deviation;
+      if (deviation < kSmallestDeviation) deviation = 0.0;
+      reduced.push_back(blend->segment);
+    }
+    if (reduced.empty()) break;  // the polyline itself collides: nothing to repair
+    result_.blends_reduced += static_cast<int>(reduced.size());
+  }
+  if (!failures.empty()) reportCheckFailure(failures.front().motion, failures.front().t, failures.front().q);
+  measureMotions();
+  result_.timing.check_s = check_s;
+  result_.timing.timing_s = secondsSince(t0) - check_s;
+}
+
+const Trajectory::Blend* TaskRun::blendAt(double t) const {
+  // A colliding state found between two samples may lie just outside the arc's interval: allow one period.
+  const double slack = options_.timing.dt;
+  const Trajectory::Blend* best = nullptr;
+  double best_gap = 0.0;
+  for (const Trajectory::Blend& b : result_.trajectory.blends) {
+    const double gap = t < b.t0 ? b.t0 - t : t > b.t1 ? t - b.t1 : 0.0;
+    if (gap <= slack && (best == nullptr || gap < best_gap)) {
+      best = &b;
+      best_gap = gap;
+    }
+  }
+  return best;
+}
+
+void TaskRun::assignTimes(const std::vector<std::pair<int, int>>& ranges) {
+  const Trajectory& trajectory = result_.trajectory;
+  result_.events.clear();
   std::map<int, std::size_t> record_index;  // next record to fill per move
   for (std::size_t i = 0; i < motions_.size(); ++i) {
-    const double a = spanTime(ranges[i].first, true), b = spanTime(ranges[i].second, false);
+    const double a = trajectory.segment_times[static_cast<std::size_t>(ranges[i].first)].t0;
+    const double b = trajectory.segment_times[static_cast<std::size_t>(ranges[i].second)].t1;
     motions_[i].record.t_start = a;
     motions_[i].record.t_end = b;
     const int move = motion_move_[i];
@@ -301,10 +372,6 @@ void TaskRun::timeAndCheck() {
     if (kind == "descend") result_.events.push_back(TaskEvent{b, "attach", rec.block, at});
     if (kind == "lower") result_.events.push_back(TaskEvent{b, "detach", rec.block, at});
   }
-  result_.timing.timing_s = secondsSince(t0);
-  const Clock::time_point t1 = Clock::now();
-  checkTrajectory();
-  result_.timing.check_s = secondsSince(t1);
 }
 
 void TaskRun::reportCheckFailure(std::size_t motion, double t, const JointVector& q) {
@@ -319,27 +386,99 @@ void TaskRun::reportCheckFailure(std::size_t motion, double t, const JointVector
   result_.failed_move = motion_move_[motion];
 }
 
-bool TaskRun::checkTrajectory() {
+// The first collision of every motion that has one (in order), empty when the trajectory is free.
+std::vector<CheckFailure> TaskRun::checkTrajectory() {
   // Every motion re-checked on its own scene, along the timed trajectory: continuously where distance bounds
   // vouch for it, state by state finer than the planner checked where they cannot.
   RecheckOptions recheck;
   recheck.check_step = options_.check_step;
   recheck.acceleration = options_.limits.accelerationLimits();
-  double min_clearance = std::numeric_limits<double>::infinity();
-  bool valid = true;
+  result_.checked_states = 0;
+  result_.recheck_bounds = 0;
+  std::vector<CheckFailure> failures;
   for (std::size_t index = 0; index < motions_.size(); ++index) {
     const PlannedMotion& m = motions_[index];
-    const RecheckResult r = recheckTrajectory(*m.checker, result_.trajectory, m.record.t_start, m.record.t_end, recheck);
+    const auto [a, b] = sampleCover(result_.trajectory, m.record.t_start, m.record.t_end);
+    const RecheckResult r = recheckTrajectory(*m.checker, result_.trajectory, a, b, recheck);
     result_.checked_states += r.exact_checks;
     result_.recheck_bounds += r.bounds;
-    if (!r.valid && valid) reportCheckFailure(index, r.t, r.q);
-    valid = valid && r.valid;
-    if (m.record.planner == "tool-line") continue;
-    // Clearance of the transfers, sampled (distance queries cost far more than collision checks).
-    min_clearance = sampledClearance(*m.checker, result_.trajectory, m.record.t_start, m.record.t_end, 40, min_clearance);
+    if (!r.valid) failures.push_back(CheckFailure{index, r.t, r.q});
+  }
+  return failures;
+}
+
+void TaskRun::measureMotions() {
+  const Trajectory& trajectory = result_.trajectory;
+  const RobotModel& robot = *context_.robot;
+  const Pose base = scenario_.basePose();
+  // Each motion's own stretch of time: shared blend arcs split in the middle.
+  const std::size_t n = motions_.size();
+  std::vector<double> own(n + 1, 0.0);
+  own[n] = trajectory.duration();
+  for (std::size_t i = 1; i < n; ++i)
+    own[i] = 0.5 * (motions_[i - 1].record.t_end + motions_[i].record.t_start);
+  constexpr double kLengthStep = 0.01;  // s between the states whose distances are summed
+  constexpr int kClearanceSamples = 40;
+  double min_clearance = std::numeric_limits<double>::infinity();
+  std::map<int, std::size_t> record_index;
+  for (std::size_t i = 0; i < n; ++i) {
+    PlannedMotion& m = motions_[i];
+    MotionRecord& rec = m.record;
+    const auto steps = static_cast<long>(std::ceil((own[i + 1] - own[i]) / kLengthStep));
+    JointVector q = trajectory.at(own[i]).q;
+    Eigen::Vector3d tool = (base * toolPose(robot, q)).translation();
+    rec.joint_length = rec.tool_length = 0.0;
+    for (long k = 1; k <= steps; ++k) {
+      const JointVector next = trajectory.at(own[i] + (own[i + 1] - own[i]) * static_cast<double>(k) / steps).q;
+      const Eigen::Vector3d next_tool = (base * toolPose(robot, next)).translation();
+      rec.joint_length += jointDistance(q, next);
+      rec.tool_length += (next_tool - tool).norm();
+      q = next;
+      tool = next_tool;
+    }
+    // Clearance from the scene as it is (the checker's padding is the margin, added back).
+    const auto [a, b] = sampleCover(trajectory, rec.t_start, rec.t_end);
+    const CollisionChecker& scene = m.clearance_checker ? *m.clearance_checker : *m.checker;
+    rec.min_clearance = sampledClearance(scene, trajectory, a, b, kClearanceSamples,
+                                         std::numeric_limits<double>::infinity());
+    if (rec.planner != "tool-line") min_clearance = std::min(min_clearance, rec.min_clearance);
+    if (motion_move_[i] >= 0) {
+      MoveRecord& move = result_.moves[static_cast<std::size_t>(motion_move_[i])];
+      move.motions[record_index[motion_move_[i]]++] = rec;
+    }
   }
   result_.min_clearance = std::isfinite(min_clearance) ? min_clearance : 0.0;
-  return valid;
+  measureDurations();
+}
+
+void TaskRun::measureDurations() {
+  // The rests the task imposes: the start, each grasp (end of a descend), each release (end of a lower), the end.
+  const Trajectory& trajectory = result_.trajectory;
+  double t_rest = 0.0;
+  JointVector q_rest = trajectory.points.front().q;
+  result_.duration_s = trajectory.duration();
+  result_.bound_s = 0.0;
+  JointVector q_grasp{};
+  for (std::size_t i = 0; i < motions_.size(); ++i) {
+    const PlannedMotion& m = motions_[i];
+    const std::string& kind = m.record.kind;
+    if (kind == "descend") q_grasp = m.waypoints.back();
+    if (kind != "lower") continue;
+    const JointVector& q_release = m.waypoints.back();
+    const double bound = restToRestBound(q_rest, q_grasp, options_.limits) +
+                         restToRestBound(q_grasp, q_release, options_.limits);
+    for (MoveRecord& move : result_.moves)
+      if (move.index == motion_move_[i]) {
+        move.duration_s = m.record.t_end - t_rest;
+        move.bound_s = bound;
+      }
+    result_.bound_s += bound;
+    t_rest = m.record.t_end;
+    q_rest = q_release;
+  }
+  result_.home_duration_s = trajectory.duration() - t_rest;
+  result_.home_bound_s = restToRestBound(q_rest, trajectory.points.back().q, options_.limits);
+  result_.bound_s += result_.home_bound_s;
 }
 
 void TaskRun::checkGoal() {

@@ -11,8 +11,6 @@ namespace puma_blocks::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/// Bisection steps for the fastest feasible start of a curved interval: the bracket shrinks by 2^-48.
-constexpr int kBisectionSteps = 48;
 
 // One interval of the phase-plane grid. x = sigma_dot^2 is linear in sigma over it, sigma_ddot = u constant.
 struct Interval {
@@ -53,23 +51,58 @@ URange accelerationRange(const Interval& iv, double x0, const JointVector& a) {
   return r;
 }
 
-// Whether a curved interval entered at x0 can be left at some x1 <= x1_max.
-bool feasibleStart(const Interval& iv, double x0, double x1_max, const JointVector& a) {
-  const URange r = accelerationRange(iv, x0, a);
-  return r.lo <= r.hi && x0 + 2.0 * iv.length * r.lo <= x1_max * (1.0 + 1e-12) + 1e-15;
+// A constraint alpha x0 + beta u <= gamma on the start x0 of a curved interval and its sigma_ddot u.
+struct HalfPlane {
+  double alpha, beta, gamma;
+};
+
+// The constraints of a curved interval: the acceleration limits at both ends (x1 = x0 + 2 d u), x1 >= 0 and
+// x1 <= x1_max. Returns how many were written.
+std::size_t halfPlanes(const Interval& iv, double x1_max, const JointVector& a, HalfPlane* out) {
+  const double two_d = 2.0 * iv.length;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < kDof; ++i) {
+    // -a <= p u + s x <= a at each end.
+    const double p1 = iv.p1[i] + two_d * iv.s1[i];
+    out[n++] = {iv.s0[i], iv.p0[i], a[i]};
+    out[n++] = {-iv.s0[i], -iv.p0[i], a[i]};
+    out[n++] = {iv.s1[i], p1, a[i]};
+    out[n++] = {-iv.s1[i], -p1, a[i]};
+  }
+  out[n++] = {1.0, two_d, x1_max};
+  out[n++] = {-1.0, -two_d, 0.0};
+  return n;
+}
+
+// The largest x0 in [0, cap] for which some u satisfies every half-plane, given that x0 = 0 does (with u = 0).
+// Feasibility fails first where an upper bound on u, (gamma - alpha x) / beta with beta > 0, meets a lower bound
+// (beta < 0), or where a constraint without u bounds x directly: the smallest such crossing above 0.
+double largestFeasibleStart(const HalfPlane* h, std::size_t n, double cap) {
+  double best = cap;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::abs(h[i].beta) <= kNegligibleDerivative) {
+      if (h[i].alpha > 0.0) best = std::min(best, h[i].gamma / h[i].alpha);
+      continue;
+    }
+    if (h[i].beta < 0.0) continue;
+    // upper_i(x) = (gamma_i - alpha_i x) / beta_i >= lower_j(x) = (gamma_j - alpha_j x) / beta_j, beta_j < 0:
+    // multiplied by beta_i (-beta_j) > 0: (gamma_i - alpha_i x)(-beta_j) >= (gamma_j - alpha_j x) beta_i.
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!(h[j].beta < -kNegligibleDerivative)) continue;
+      const double slope = h[j].alpha * h[i].beta - h[i].alpha * h[j].beta;  // x coefficient, must keep <= rhs
+      const double rhs = h[i].gamma * -h[j].beta + h[j].gamma * h[i].beta;
+      if (slope > 0.0) best = std::min(best, rhs / slope);
+    }
+  }
+  return std::max(best, 0.0);
 }
 
 // The largest x at the start of `iv` from which its end can be reached at x1 <= x1_max.
 double fastestStart(const Interval& iv, double cap, double x1_max, const JointVector& a) {
   if (iv.line) return std::min(cap, x1_max + 2.0 * iv.accel * iv.length);
-  if (feasibleStart(iv, cap, x1_max, a)) return cap;
-  // The feasible starts form an interval [0, x*] (linear constraints, and x0 = 0 with u = 0 is feasible).
-  double lo = 0.0, hi = cap;
-  for (int k = 0; k < kBisectionSteps; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (feasibleStart(iv, mid, x1_max, a) ? lo : hi) = mid;
-  }
-  return lo;
+  HalfPlane planes[4 * kDof + 2];
+  const std::size_t n = halfPlanes(iv, x1_max, a, planes);
+  return largestFeasibleStart(planes, n, cap);
 }
 
 // The largest x at the end of `iv` entered at x0 (feasible), at most x1_max.

@@ -88,6 +88,11 @@ struct CollisionOptions {
   /// radius and 2*padding in length, spheres by padding; a box's corners make this slightly conservative).
   /// Allowed contacts stay allowed. 0 tests the shapes as they are.
   double padding = 0.0;
+  /// World objects padded by another amount than `padding` (finite, >= 0): e.g. the block a transfer ends
+  /// above, which the fingers come closer to than a safety margin would allow.
+  std::vector<std::pair<ObjectId, double>> object_padding;
+  /// Padding of the self pairs instead of `padding` (finite, >= 0); negative: `padding`.
+  double self_padding = -1.0;
 };
 
 /// \brief Collision checker for one scene and one WorldState. Immutable after construction.

@@ -21,6 +21,14 @@ struct PlanOptions {
   bool interpolate = true;                     ///< fill PlanResult::dense (callers that need only the waypoints skip it)
   double max_step = 0.005;                     ///< metres any point may move between two checked states
   std::uint64_t seed = 1;                      ///< the run is a function of this seed
+  /// Planner runs, each simplified, the shortest path kept (>= 1). The first is seeded with `seed`, the k-th
+  /// with deriveSeed(seed, k); each has the whole time_limit. More attempts: shorter paths, longer planning.
+  int attempts = 1;
+  /// Try the straight joint-space motion first (checked like any edge); when it is free it is the path.
+  bool direct_first = false;
+  /// Partial shortcuts (one joint at a time, partial_shortcut.h) tried after OMPL's simplification, then
+  /// simplified again; 0: none.
+  int partial_shortcuts = 0;
 };
 
 /// \brief Outcome of planning one motion. A failure is a value, not an exception.
@@ -37,6 +45,8 @@ struct PlanResult {
   std::uint64_t validity_checks = 0;
   std::uint64_t motion_checks = 0;
   std::uint64_t displacement_queries = 0;  ///< conservative-advancement bounds the motion checks computed
+  bool direct = false;                 ///< the straight motion was free: no planner ran
+  int attempts = 0;                    ///< planner runs made (PlanOptions::attempts, fewer when one failed)
 
   bool solved() const { return status == Status::Exact; }
 };

@@ -22,6 +22,7 @@ struct TaskContext {
   Pose base = Pose::Identity();
   std::vector<int> finger_links;   ///< links allowed to touch a block being grasped or released
   std::uint64_t motions_planned = 0;  ///< seeds each planned motion: deriveSeed(plan.seed, this count)
+  int last_released = -1;  ///< the block the last move set down (the next transfer starts above it), or -1
 };
 
 /// \brief A block to move: from where (and what it stands on) to where (and onto what).
@@ -40,6 +41,9 @@ struct PlannedMotion {
   /// copy padded by half the planner's max_step (see planTransfer), so the path clears this scene between the
   /// states the planner checked.
   std::shared_ptr<const CollisionChecker> checker;
+  /// Transfers: the same scene without the margin and without the blocks in the grasp zone, on which clearances
+  /// are measured (null for tool lines, measured on `checker`).
+  std::shared_ptr<const CollisionChecker> clearance_checker;
   std::vector<JointVector> waypoints;  ///< the path's vertices (a tool line: its two ends)
 };
 
@@ -61,8 +65,10 @@ ObjectId supportOf(const Scenario& scenario, const WorldState& world, int block)
 /// \brief Plans a pick and place of `move.block` from where `world` has it, starting at configuration `q`.
 MovePlan planPickPlace(TaskContext& context, const WorldState& world, const JointVector& q, const MoveSpec& move);
 
-/// \brief A planned transfer (no grasp change) from q to goal on `world`: used for the final return home.
+/// \brief A planned transfer (no grasp change) from q to goal on `world`, keeping TaskOptions::margin from
+/// everything but the blocks in `grasp_zone` (the ones it starts or ends above). Also used for the return home.
 PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const JointVector& q,
-                           const JointVector& goal, const std::string& kind, int move, bool& ok);
+                           const JointVector& goal, const std::string& kind, int move, bool& ok,
+                           const std::vector<int>& grasp_zone);
 
 }  // namespace puma_blocks

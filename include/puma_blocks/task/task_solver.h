@@ -19,11 +19,16 @@
 
 namespace puma_blocks {
 
-/// \brief The timing solve uses: the defaults, with 64 intervals (not 256) to estimate the derivative bounds of
-/// a tool line. Tool lines are a few centimetres long and smooth; on the seed's 5-block task the trajectory
-/// comes out 0.03 % longer, for a quarter of the inverse kinematics the timing evaluates.
+/// \brief The timing solve uses: blended (the arm stops only at the start, at each grasp and release, and at the
+/// end) with corners rounded within kTaskMaxDeviation. Without blending (stop timing) tool lines are timed along
+/// their inverse-kinematics curve with 64 intervals (not 256) for their derivative bounds: they are a few
+/// centimetres long and smooth, and the trajectory comes out 0.03 % longer for a quarter of the IK evaluations.
+inline constexpr double kTaskMaxDeviation = 0.1;
+/// \brief The TimingOptions of a task solve (see above).
 inline TimingOptions taskTiming() {
   TimingOptions t;
+  t.blend = true;
+  t.max_deviation = kTaskMaxDeviation;
   t.function_sampling.samples = 64;
   return t;
 }
@@ -39,6 +44,13 @@ struct TaskOptions {
   KinematicLimits limits;            ///< joint velocity / acceleration limits for timing
   TimingOptions timing = taskTiming();  ///< sampling period, blending
   double check_step = 0.0025;        ///< m: resolution of the final re-check where it checks state by state
+  /// m: the clearance the arm and a held block keep from everything in the scene (obstacles, table, other
+  /// blocks) outside the grasp zone, i.e. on every motion but the straight tool lines. Transfers are planned
+  /// and re-checked with it; a move whose transfer cannot keep it fails, saying so.
+  double margin = 0.005;
+  /// Tool height (m) above each grasp and release within which the tool moves straight along the vertical:
+  /// corners below it are rounded by no more than kStraightDeviation, so the tool stays on the line.
+  double straight_height = 0.05;
   /// Called with one line of progress per move (may be empty).
   std::function<void(const std::string&)> progress;
 };
@@ -49,8 +61,11 @@ struct MotionRecord {
   std::string planner;   ///< the OMPL planner, or "tool-line" for straight tool motions
   std::string status;    ///< exact / failed / ... (PlanResult status), "valid" for tool lines
   double planning_time_s = 0.0;
-  double path_length = 0.0;  ///< rad, joint space
-  double t_start = 0.0, t_end = 0.0;  ///< s, in the timed trajectory
+  double path_length = 0.0;  ///< rad, joint space, of the planned path (the polyline, before blending)
+  double t_start = 0.0, t_end = 0.0;  ///< s, in the timed trajectory (blend arcs shared with a neighbour included)
+  double joint_length = 0.0;     ///< rad, joint space, of what is executed (blends included; shared arcs split)
+  double tool_length = 0.0;      ///< m, of the tool point, of what is executed
+  double min_clearance = 0.0;    ///< m, sampled along what is executed (allowed contacts left out)
   std::string message;
 };
 
@@ -64,6 +79,10 @@ struct MoveRecord {
   double t_start = 0.0, t_end = 0.0;
   double planning_time_s = 0.0;  ///< sum over its transfers
   double path_length = 0.0;      ///< sum over its motions
+  /// s: from the rest before its grasp (the previous release, or the start) to its release.
+  double duration_s = 0.0;
+  /// s: the rest-to-rest lower bound over the same rests (restToRestBound: to the grasp, to the release).
+  double bound_s = 0.0;
 };
 
 /// \brief The gripper closing on (attach) or opening from (detach) a block.
@@ -101,6 +120,11 @@ struct TaskResult {
   std::vector<Eigen::Vector3d> final_positions;  ///< block centres at the end, indexed like Scenario::blocks
   Trajectory trajectory;
   double min_clearance = 0.0;  ///< m, over the transfers (sampled)
+  double duration_s = 0.0;       ///< s, the whole motion
+  double bound_s = 0.0;          ///< s, rest-to-rest lower bound through the start, each grasp and release, the end
+  double home_duration_s = 0.0;  ///< s, from the last release to the end (the return home)
+  double home_bound_s = 0.0;     ///< s, the lower bound of that stretch
+  int blends_reduced = 0;  ///< corners whose blend the re-check made smaller (or a stop) because it collided
   std::uint64_t checked_states = 0;  ///< states the final re-check checked one by one
   std::uint64_t recheck_bounds = 0;  ///< distance bounds by which it proved stretches free (trajectory_recheck.h)
   std::vector<TransferQuery> transfers;  ///< every planned transfer, in order

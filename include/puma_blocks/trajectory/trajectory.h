@@ -32,17 +32,20 @@ struct Trajectory {
   /// \brief When one input segment of timeParameterize() is traversed, s. With blending the interval includes
   /// the arcs that round its ends, so the intervals of two blended neighbours overlap over their arc.
   struct SegmentTime {
-    double t0 = 0.0, t1 = 0.0;
+    double t0 = 0.0;  ///< s, start
+    double t1 = 0.0;  ///< s, end
   };
   /// One per input segment, in order (empty for a trajectory not made by timeParameterize()).
   std::vector<SegmentTime> segment_times;
   /// \brief A blend arc: it rounds the corner at the end of input segment `segment` over [t0, t1], and stays
   /// within `deviation` (rad, Euclidean) of the polyline.
   struct Blend {
-    int segment = -1;
-    double t0 = 0.0, t1 = 0.0;
-    double deviation = 0.0;
+    int segment = -1;        ///< input segment whose end it rounds
+    double t0 = 0.0;         ///< s, start of the arc
+    double t1 = 0.0;         ///< s, end of the arc
+    double deviation = 0.0;  ///< rad, the deviation it was built with
   };
+  /// Every blend arc, in time order (empty without blending).
   std::vector<Blend> blends;
   /// The continuous trajectory the samples come from (null for a default-constructed Trajectory).
   std::shared_ptr<const TimedPath> path;
