@@ -10,6 +10,7 @@
 #include "puma_blocks/common/input_error.h"
 #include "puma_blocks/model/forward_kinematics.h"
 #include "puma_blocks/task/grasp_candidates.h"
+#include "puma_blocks/task/blend_repair.h"
 #include "puma_blocks/task/blocks_problem.h"
 #include "puma_blocks/task/strategy.h"
 #include "puma_blocks/task/pick_place.h"
@@ -109,7 +110,6 @@ class TaskRun {
   void timeAndCheck();
   void assignTimes(const std::vector<std::pair<int, int>>& ranges);
   std::vector<CheckFailure> checkTrajectory();
-  const Trajectory::Blend* blendAt(double t) const;
   void reportCheckFailure(std::size_t motion, double t, const JointVector& q);
   void measureMotions();
   void measureDurations();
@@ -302,51 +302,27 @@ void TaskRun::timeAndCheck() {
     ranges.emplace_back(first, static_cast<int>(segments.size()) - 1);
   }
   if (segments.empty()) return;
-  // Blends leave the checked polyline: a corner whose arc collides is rounded less (a quarter of the deviation)
-  // and the whole trajectory timed and re-checked again, down to a stop at that corner.
-  constexpr int kMaxRepairs = 64;
-  constexpr double kSmallestDeviation = 1e-3;  // rad: below this, stop at the corner instead
   double check_s = 0.0;
   std::vector<CheckFailure> failures;
-  for (int repair = 0;; ++repair) {
-    result_.trajectory = timeParameterize(segments, options_.limits, options_.timing);
+  const BlendRepair repaired = timeWithBlendRepair(segments, options_.limits, options_.timing, [&](const Trajectory& t) {
+    result_.trajectory = t;
     assignTimes(ranges);
     const Clock::time_point t1 = Clock::now();
     failures = checkTrajectory();
     check_s += secondsSince(t1);
-    if (failures.empty() || repair == kMaxRepairs) break;
-    // Every colliding blend found in this round is reduced before the next timing.
-    std::vector<int> reduced;
-    for (const CheckFailure& f : failures) {
-      const Trajectory::Blend* blend = blendAt(f.t);
-      if (blend == nullptr || std::find(reduced.begin(), reduced.end(), blend->segment) != reduced.end()) continue;
-      double& deviation = segments[static_cast<std::size_t>(blend->segment)].blend_deviation;
-      deviation = 0.25 * blend->deviation;
-      if (deviation < kSmallestDeviation) deviation = 0.0;
-      reduced.push_back(blend->segment);
-    }
-    if (reduced.empty()) break;  // the polyline itself collides: nothing to repair
-    result_.blends_reduced += static_cast<int>(reduced.size());
-  }
+    std::vector<double> times;
+    for (const CheckFailure& f : failures) times.push_back(f.t);
+    return times;
+  });
+  result_.trajectory = repaired.trajectory;
+  result_.blends_reduced = repaired.reduced;
   if (!failures.empty()) reportCheckFailure(failures.front().motion, failures.front().t, failures.front().q);
+  // Clearances and lengths are measured along the final trajectory, and counted with the checks.
+  const Clock::time_point tm = Clock::now();
   measureMotions();
+  check_s += secondsSince(tm);
   result_.timing.check_s = check_s;
   result_.timing.timing_s = secondsSince(t0) - check_s;
-}
-
-const Trajectory::Blend* TaskRun::blendAt(double t) const {
-  // A colliding state found between two samples may lie just outside the arc's interval: allow one period.
-  const double slack = options_.timing.dt;
-  const Trajectory::Blend* best = nullptr;
-  double best_gap = 0.0;
-  for (const Trajectory::Blend& b : result_.trajectory.blends) {
-    const double gap = t < b.t0 ? b.t0 - t : t > b.t1 ? t - b.t1 : 0.0;
-    if (gap <= slack && (best == nullptr || gap < best_gap)) {
-      best = &b;
-      best_gap = gap;
-    }
-  }
-  return best;
 }
 
 void TaskRun::assignTimes(const std::vector<std::pair<int, int>>& ranges) {

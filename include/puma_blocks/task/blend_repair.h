@@ -1,0 +1,33 @@
+#pragma once
+// Blended timing that never hands back a colliding trajectory: blends leave the checked polyline, so every
+// corner whose arc a check finds colliding is rounded less (down to a stop) and the path timed again.
+
+#include <functional>
+#include <vector>
+
+#include "puma_blocks/trajectory/kinematic_limits.h"
+#include "puma_blocks/trajectory/path_segment.h"
+#include "puma_blocks/trajectory/time_parameterization.h"
+#include "puma_blocks/trajectory/trajectory.h"
+
+namespace puma_blocks {
+
+/// \brief What timeWithBlendRepair() did.
+struct BlendRepair {
+  Trajectory trajectory;       ///< the last timing
+  std::vector<double> collisions;  ///< times of the colliding states the last check found (empty: free)
+  int reduced = 0;             ///< corners made smaller (a corner reduced twice counts twice)
+  int rounds = 0;              ///< timings made
+};
+
+/// \brief Times `segments` with `options`, checks the result with `check` (the times of colliding states it
+/// finds, empty when free), and while a collision lies on a blend arc (within one sample period of it) sets that
+/// corner's PathSegment::blend_deviation to a quarter of what it was (0, a stop, below 1e-3 rad) and times again,
+/// at most `max_rounds` times. A collision off every arc (the polyline itself) ends the loop: the caller reports
+/// it. `segments` is left with the deviations used last. Without blending it times and checks once.
+BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const KinematicLimits& limits,
+                                const TimingOptions& options,
+                                const std::function<std::vector<double>(const Trajectory&)>& check,
+                                int max_rounds = 64);
+
+}  // namespace puma_blocks

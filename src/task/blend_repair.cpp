@@ -1,0 +1,51 @@
+#include "puma_blocks/task/blend_repair.h"
+
+#include <algorithm>
+
+namespace puma_blocks {
+namespace {
+
+/// Below this (rad) a blend is not worth its arc: stop at the corner instead.
+constexpr double kSmallestDeviation = 1e-3;
+
+// The blend whose arc holds t, or is nearest to it within `slack` (a colliding state found between two samples
+// may lie just outside the arc's interval).
+const Trajectory::Blend* blendAt(const Trajectory& trajectory, double t, double slack) {
+  const Trajectory::Blend* best = nullptr;
+  double best_gap = 0.0;
+  for (const Trajectory::Blend& b : trajectory.blends) {
+    const double gap = t < b.t0 ? b.t0 - t : t > b.t1 ? t - b.t1 : 0.0;
+    if (gap <= slack && (best == nullptr || gap < best_gap)) {
+      best = &b;
+      best_gap = gap;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const KinematicLimits& limits,
+                                const TimingOptions& options,
+                                const std::function<std::vector<double>(const Trajectory&)>& check, int max_rounds) {
+  BlendRepair out;
+  for (;;) {
+    out.trajectory = timeParameterize(segments, limits, options);
+    ++out.rounds;
+    out.collisions = check(out.trajectory);
+    if (out.collisions.empty() || !options.blend || out.rounds > max_rounds) return out;
+    std::vector<int> reduced;  // each corner once a round
+    for (double t : out.collisions) {
+      const Trajectory::Blend* blend = blendAt(out.trajectory, t, options.dt);
+      if (blend == nullptr || std::find(reduced.begin(), reduced.end(), blend->segment) != reduced.end()) continue;
+      double& deviation = segments[static_cast<std::size_t>(blend->segment)].blend_deviation;
+      deviation = 0.25 * blend->deviation;
+      if (deviation < kSmallestDeviation) deviation = 0.0;
+      reduced.push_back(blend->segment);
+    }
+    if (reduced.empty()) return out;
+    out.reduced += static_cast<int>(reduced.size());
+  }
+}
+
+}  // namespace puma_blocks

@@ -1,0 +1,148 @@
+// What a cell integrator checks in a solved task's written files: the tool moves straight up and down over the
+// last and first 5 cm at every grasp and release, the arm is at rest there, the margin is kept, the motion is
+// no faster than its rest-to-rest bound; and blends that would clip the wall are caught and rounded less.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "planning_queries.h"
+#include "puma_blocks/io/solution_writer.h"
+#include "puma_blocks/model/forward_kinematics.h"
+#include "puma_blocks/planning/motion_planner.h"
+#include "puma_blocks/task/blend_repair.h"
+#include "puma_blocks/task/trajectory_recheck.h"
+#include "puma_blocks/trajectory/rest_to_rest_bound.h"
+#include "test_collision_support.h"
+#include "test_task_support.h"
+
+namespace puma_blocks {
+namespace {
+
+using test::Fixture;
+using test::load;
+
+JointVector jointsOf(const nlohmann::json& array) {
+  JointVector q{};
+  for (std::size_t j = 0; j < kDof; ++j) q[j] = array.at(j).get<double>();
+  return q;
+}
+
+// Solves `name` and reads back the solution.json it writes.
+nlohmann::json solveAndRead(Fixture& f, const std::string& name) {
+  f.options.timing.dt = 0.004;  // dense enough to see the straight lines
+  const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  EXPECT_TRUE(r.solved) << r.failure;
+  const std::string dir = (std::filesystem::temp_directory_path() / ("motion-quality-" + name)).string();
+  writeSolution(dir, *f.robot, f.scenario, f.options, r);
+  std::ifstream in(dir + "/solution.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::filesystem::remove_all(dir);
+  return nlohmann::json::parse(text.str());
+}
+
+class WrittenMotion : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(WrittenMotion, ToolLinesAreStraightAndTheArmRestsAtEveryGraspAndRelease) {
+  Fixture f = load(GetParam());
+  const nlohmann::json j = solveAndRead(f, GetParam());
+  const nlohmann::json& points = j.at("trajectory").at("points");
+  const Pose base = f.scenario.basePose();
+  auto toolAt = [&](std::size_t k) -> Eigen::Vector3d { return (base * toolPose(*f.robot, jointsOf(points[k].at("q")))).translation(); };
+  ASSERT_FALSE(j.at("events").empty());
+  for (const nlohmann::json& event : j.at("events")) {
+    const double te = event.at("t").get<double>();
+    std::size_t k = 0;
+    while (k < points.size() && points[k].at("t").get<double>() < te - 1e-9) ++k;
+    ASSERT_LT(k, points.size());
+    ASSERT_NEAR(points[k].at("t").get<double>(), te, 1e-9) << "the grasp or release is a sample";
+    for (double v : points[k].at("qd")) EXPECT_EQ(v, 0.0) << "not at rest at t = " << te;
+    const Eigen::Vector3d grasp = toolAt(k);
+    // The tool point is the block's centre when it closes or opens.
+    const nlohmann::json& at = event.at("position");
+    const Eigen::Vector3d centre(at[0].get<double>(), at[1].get<double>(), at[2].get<double>());
+    EXPECT_LT((grasp - centre).norm(), 1e-6);
+    // Both ways from the event, while the tool is within 5 cm above the grasp point: within 2 mm of its vertical.
+    std::size_t checked = 0;
+    for (int direction : {-1, 1}) {
+      for (long i = static_cast<long>(k);; i += direction) {
+        if (i < 0 || i >= static_cast<long>(points.size())) break;
+        const Eigen::Vector3d tool = toolAt(static_cast<std::size_t>(i));
+        if (tool.z() - grasp.z() > 0.05) break;
+        EXPECT_LT((tool - grasp).head<2>().norm(), 0.002) << "t = " << points[i].at("t") << ", event at " << te;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 20u) << "too few samples on the straight line at t = " << te;
+  }
+}
+
+TEST_P(WrittenMotion, KeepsTheMarginAndIsNoFasterThanTheRestToRestBound) {
+  Fixture f = load(GetParam());
+  const nlohmann::json j = solveAndRead(f, GetParam());
+  EXPECT_GE(j.at("min_clearance_m").get<double>(), f.options.margin - 0.5 * f.options.check_step);
+  const nlohmann::json& trajectory = j.at("trajectory");
+  const double duration = trajectory.at("duration_s").get<double>(), bound = trajectory.at("lower_bound_s").get<double>();
+  EXPECT_GT(bound, 0.0);
+  EXPECT_GE(duration, bound);
+  EXPECT_NEAR(trajectory.at("ratio").get<double>(), duration / bound, 1e-12);
+  // The moves and the return home split the motion and the bound between them.
+  double moves = trajectory.at("home").at("duration_s").get<double>();
+  double bounds = trajectory.at("home").at("lower_bound_s").get<double>();
+  for (const nlohmann::json& move : j.at("moves")) {
+    moves += move.at("duration_s").get<double>();
+    bounds += move.at("lower_bound_s").get<double>();
+    EXPECT_GE(move.at("duration_s").get<double>(), move.at("lower_bound_s").get<double>());
+    for (const nlohmann::json& motion : move.at("motions")) {
+      EXPECT_GE(motion.at("joint_length_rad").get<double>(), 0.0);
+      EXPECT_GE(motion.at("tool_length_m").get<double>(), 0.0);
+    }
+  }
+  EXPECT_NEAR(moves, duration, 1e-9);
+  EXPECT_NEAR(bounds, bound, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(SeedScenes, WrittenMotion,
+                         ::testing::Values("seed-3-scattered", "seed-4-one-stack", "seed-5-two-stacks"));
+
+TEST(BlendRepair, ABlendThatClipsTheWallIsCaughtAndRoundedLess) {
+  const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
+  PlanOptions plan;
+  plan.seed = 3;
+  plan.interpolate = false;
+  const PlanResult path = planMotion(checker, testing_support::aboveBlocks(), testing_support::aboveDestination(), plan);
+  ASSERT_TRUE(path.solved()) << path.message;
+  ASSERT_GE(path.waypoints.size(), 3u) << "a path round the wall has corners";
+  for (std::size_t i = 1; i < path.waypoints.size(); ++i)
+    ASSERT_TRUE(straightMotionValid(*checker, path.waypoints[i - 1], path.waypoints[i], 0.001));
+  TimingOptions timing;
+  timing.blend = true;
+  timing.max_deviation = 1.5;  // far larger than the room the wall leaves
+  const KinematicLimits limits = loadKinematicLimits(defaultLimitsPath());
+  RecheckOptions recheck;
+  recheck.check_step = 0.001;
+  recheck.acceleration = limits.accelerationLimits();
+  auto collisions = [&](const Trajectory& t) {
+    std::vector<double> times;
+    const RecheckResult r = recheckTrajectory(*checker, t, 0.0, t.duration(), recheck);
+    if (!r.valid) times.push_back(r.t);
+    return times;
+  };
+  std::vector<PathSegment> unrepaired = polylineSegments(path.waypoints);
+  ASSERT_FALSE(collisions(timeParameterize(unrepaired, limits, timing)).empty())
+      << "the constructed blend does not reach the wall: the test proves nothing";
+  std::vector<PathSegment> segments = polylineSegments(path.waypoints);
+  const BlendRepair repaired = timeWithBlendRepair(segments, limits, timing, collisions);
+  EXPECT_TRUE(repaired.collisions.empty());
+  EXPECT_GT(repaired.reduced, 0);
+  // An independent look: every state of the executed path, 0.5 mm of joint motion apart, is free.
+  for (const JointVector& q : samplePath(repaired.trajectory, 0.0005)) ASSERT_TRUE(checker->isValid(q));
+}
+
+}  // namespace
+}  // namespace puma_blocks
