@@ -23,6 +23,7 @@ Json motionJson(const MotionRecord& m) {
             {"planning_time_s", m.planning_time_s}, {"path_length", m.path_length}, {"t_start", m.t_start},
             {"t_end", m.t_end},     {"joint_length_rad", m.joint_length}, {"tool_length_m", m.tool_length},
             {"min_clearance_m", m.min_clearance}};
+  if (!m.method.empty()) j["method"] = m.method;
   if (!m.message.empty()) j["message"] = m.message;
   return j;
 }

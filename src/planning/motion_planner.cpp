@@ -1,6 +1,7 @@
 #include "puma_blocks/planning/motion_planner.h"
 
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <sstream>
 
@@ -18,6 +19,7 @@
 #include "puma_blocks/planning/partial_shortcut.h"
 #include "puma_blocks/planning/planning_setup.h"
 #include "puma_blocks/planning/seed_sequence.h"
+#include "puma_blocks/planning/via_point_search.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -98,9 +100,30 @@ PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, cons
     if (free) {
       result.status = PlanResult::Status::Exact;
       result.direct = true;
+      result.method = PlanResult::Method::Direct;
       result.waypoints = {from, to};
       result.path_length = pathLength(result.waypoints);
       if (options.interpolate) interpolateSegment(*motion, from, to, result.dense, true);
+      result.validity_checks = setup.validity->checks();
+      result.motion_checks = motion->motionChecks();
+      result.displacement_queries = motion->displacementQueries();
+      return result;
+    }
+  }
+  if (options.via_points > 0) {
+    ViaPointOptions via;
+    via.samples_per_spread = options.via_points;
+    via.seed = deriveSeed(options.seed, 4);
+    const Clock::time_point t0 = Clock::now();
+    std::optional<std::vector<JointVector>> path = viaPointPath(*setup.simple->getSpaceInformation(), from, to, via);
+    result.planning_time += secondsSince(t0);
+    if (path) {
+      result.status = PlanResult::Status::Exact;
+      result.method = PlanResult::Method::ViaPoint;
+      result.waypoints = std::move(*path);
+      result.path_length = pathLength(result.waypoints);
+      for (std::size_t i = 1; options.interpolate && i < result.waypoints.size(); ++i)
+        interpolateSegment(*motion, result.waypoints[i - 1], result.waypoints[i], result.dense, i == 1);
       result.validity_checks = setup.validity->checks();
       result.motion_checks = motion->motionChecks();
       result.displacement_queries = motion->displacementQueries();
@@ -162,7 +185,8 @@ void partiallyShortcut(const PlanningSetup& setup, const PlanOptions& options, P
                       queries = setup.motion->displacementQueries();
   std::vector<JointVector> waypoints = result.waypoints;
   PartialShortcutOptions partial;
-  partial.iterations = options.partial_shortcuts;
+  // A planner's path wanders more than a via-point path: it gets five times the partial shortcuts.
+  partial.iterations = options.partial_shortcuts * (result.method == PlanResult::Method::Planner ? 5 : 1);
   partial.seed = deriveSeed(options.seed, 3);
   if (partialShortcut(*setup.simple->getSpaceInformation(), waypoints, partial) > 0) {
     og::PathGeometric path(setup.simple->getSpaceInformation());

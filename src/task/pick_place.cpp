@@ -21,7 +21,10 @@ double transferPadding(const TaskContext& c) { return c.options->margin + 0.5 * 
 
 /// Partial shortcuts per planned transfer (see PlanOptions): they take the wrist's wandering out of paths round the
 /// wall, which full shortcuts cannot.
-constexpr int kTransferPartialShortcuts = 40;
+constexpr int kTransferPartialShortcuts = 20;
+
+/// Via-point candidates per spread for a transfer whose straight motion is blocked (see PlanOptions).
+constexpr int kTransferViaPoints = 120;
 
 /// Largest deviation (rad) of the corners between the chords of a tool line within TaskOptions::straight_height
 /// of the grasp: any point of the arm then leaves the chords by less than 0.25 mm (the arm's joint reach is
@@ -207,7 +210,8 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   plan.seed = deriveSeed(context.options->plan.seed, context.motions_planned++);
   plan.interpolate = false;
   plan.direct_first = true;
-  plan.partial_shortcuts = kTransferPartialShortcuts;  // the timing and the re-check work on the waypoints and the timed trajectory
+  plan.partial_shortcuts = kTransferPartialShortcuts;
+  plan.via_points = kTransferViaPoints;  // the timing and the re-check work on the waypoints and the timed trajectory
   // The planner checks states max_step of motion apart, so between two of them a point comes at most
   // max_step / 2 closer to anything than it is at the nearer one: planned with that padding, the path is free
   // on the unpadded scene everywhere in between (the final re-check's scene, m.checker).
@@ -221,6 +225,9 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   m.record.planning_time_s = r.planning_time;
   m.record.path_length = r.path_length;
   m.record.message = r.message;
+  m.record.method = r.method == PlanResult::Method::Direct     ? "direct"
+                    : r.method == PlanResult::Method::ViaPoint ? "via-point"
+                                                               : "planner";
   if (!ok && context.options->margin > 0.0)
     m.record.message += " (keeping a " + formatMillimetres(context.options->margin) + " margin)";
   if (ok) {

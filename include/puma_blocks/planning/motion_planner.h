@@ -29,6 +29,9 @@ struct PlanOptions {
   /// Partial shortcuts (one joint at a time, partial_shortcut.h) tried after OMPL's simplification, then
   /// simplified again; 0: none.
   int partial_shortcuts = 0;
+  /// When the straight motion is blocked, first look for a path through one via point (via_point_search.h),
+  /// drawing this many candidates per spread; used instead of the planner when found. 0: straight to the planner.
+  int via_points = 0;
 };
 
 /// \brief Outcome of planning one motion. A failure is a value, not an exception.
@@ -46,6 +49,9 @@ struct PlanResult {
   std::uint64_t motion_checks = 0;
   std::uint64_t displacement_queries = 0;  ///< conservative-advancement bounds the motion checks computed
   bool direct = false;                 ///< the straight motion was free: no planner ran
+  /// How the path was found: the straight motion, a via point (PlanOptions::via_points), or the planner.
+  enum class Method { Direct, ViaPoint, Planner };
+  Method method = Method::Planner;
   int attempts = 0;                    ///< planner runs made (PlanOptions::attempts, fewer when one failed)
 
   bool solved() const { return status == Status::Exact; }

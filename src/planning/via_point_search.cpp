@@ -1,0 +1,98 @@
+#include "puma_blocks/planning/via_point_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "puma_blocks/planning/joint_space.h"
+
+namespace ob = ompl::base;
+
+namespace puma_blocks {
+namespace {
+
+double distance(const JointVector& a, const JointVector& b) {
+  double s = 0.0;
+  for (std::size_t j = 0; j < kDof; ++j) s += (a[j] - b[j]) * (a[j] - b[j]);
+  return std::sqrt(s);
+}
+
+struct Candidate {
+  double length = 0.0;
+  std::vector<JointVector> vias;  // one or two
+};
+}  // namespace
+
+std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation& si, const JointVector& from,
+                                                     const JointVector& to, const ViaPointOptions& options) {
+  const auto& bounds = si.getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+  std::mt19937_64 rng(options.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  ob::State* a = si.allocState();
+  ob::State* b = si.allocState();
+  ob::State* v = si.allocState();
+  ob::State* w = si.allocState();
+  fromJointVector(from, a);
+  fromJointVector(to, b);
+  std::optional<std::vector<JointVector>> found;
+  for (double spread : options.spreads) {
+    std::vector<Candidate> candidates;
+    for (int k = 0; k < options.samples_per_spread; ++k) {
+      // Three shapes of detour, in turn: one via point off the midpoint in every joint; one off it in the first
+      // three joints only (they place the wrist: a detour round an obstacle is mostly the arm drawn in or
+      // lifted, and a wrist left on the straight line adds no length); and "draw in, turn, reach out": the same
+      // offset of the first three joints added at both ends.
+      const int shape = k % 3;
+      JointVector offset{};
+      for (std::size_t j = 0; j < (shape == 0 ? kDof : 3); ++j) offset[j] = spread * normal(rng);
+      auto place = [&](const JointVector& q) {
+        JointVector p{};
+        for (std::size_t j = 0; j < kDof; ++j) p[j] = std::clamp(q[j] + offset[j], bounds.low[j], bounds.high[j]);
+        return p;
+      };
+      Candidate c;
+      if (shape < 2) {
+        JointVector mid{};
+        for (std::size_t j = 0; j < kDof; ++j) mid[j] = 0.5 * (from[j] + to[j]);
+        c.vias = {place(mid)};
+      } else {
+        c.vias = {place(from), place(to)};
+      }
+      JointVector previous = from;
+      for (const JointVector& v : c.vias) {
+        c.length += distance(previous, v);
+        previous = v;
+      }
+      c.length += distance(previous, to);
+      candidates.push_back(std::move(c));
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& x, const Candidate& y) { return x.length < y.length; });
+    for (const Candidate& c : candidates) {
+      bool valid = true;
+      ob::State* previous = a;
+      ob::State* states[2] = {v, w};
+      for (std::size_t i = 0; valid && i < c.vias.size(); ++i) {
+        fromJointVector(c.vias[i], states[i]);
+        valid = si.isValid(states[i]) && si.checkMotion(previous, states[i]);
+        previous = states[i];
+      }
+      if (valid && si.checkMotion(previous, b)) {
+        found = std::vector<JointVector>{from};
+        found->insert(found->end(), c.vias.begin(), c.vias.end());
+        found->push_back(to);
+        break;
+      }
+    }
+    if (found) break;
+  }
+  si.freeState(a);
+  si.freeState(b);
+  si.freeState(v);
+  si.freeState(w);
+  return found;
+}
+
+}  // namespace puma_blocks
