@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -76,6 +78,19 @@ TEST(BadInputCli, TimeLimitMustBePositive) {
                                "bad_input_tl");
     EXPECT_EQ(plan.code, 2) << limit << ": " << plan.err;
     EXPECT_NE(plan.err.find("--time-limit"), std::string::npos) << plan.err;
+  }
+}
+
+TEST(BadInputCli, MotionOptionsOutOfRangeExitTwoNamingTheOption) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"--timing smooth", "--timing"},        {"--margin -0.001", "--margin"},     {"--margin nan", "--margin"},
+      {"--max-deviation 0", "--max-deviation"}, {"--sample-period 0", "--sample-period"},
+      {"--sample-period 5", "--sample-period"}, {"--attempts 0", "--attempts"}};
+  for (const auto& [arguments, option] : cases) {
+    const CliRun solve = runCli("solve scenarios/seed-4-one-stack.yaml --quiet " + arguments, "bad_input_motion");
+    EXPECT_EQ(solve.code, 2) << arguments << ": " << solve.err;
+    EXPECT_NE(solve.err.find(option), std::string::npos) << solve.err;
+    EXPECT_TRUE(solve.out.empty()) << arguments;
   }
 }
 

@@ -107,6 +107,25 @@ TEST_P(WrittenMotion, KeepsTheMarginAndIsNoFasterThanTheRestToRestBound) {
   EXPECT_NEAR(bounds, bound, 1e-9);
 }
 
+TEST(StopTiming, KeepsTheRestToRestTimingForComparisonAndIsSlower) {
+  Fixture blend = load("seed-3-scattered");
+  Fixture stop = load("seed-3-scattered");
+  stop.options.timing.blend = false;
+  const TaskResult b = solveTask(blend.robot, blend.scenario, blend.matrix, blend.options);
+  const TaskResult s = solveTask(stop.robot, stop.scenario, stop.matrix, stop.options);
+  ASSERT_TRUE(b.solved && s.solved) << b.failure << s.failure;
+  test::expectTrajectorySound(stop, s);
+  test::expectTrajectorySound(blend, b);
+  // Stopping, every motion is a span of its own (and a polyline transfer one per segment); blended, the arm
+  // rests only at the start, the grasps and releases, and the end.
+  std::size_t motions = 0;
+  for (const MoveRecord& m : s.moves) motions += m.motions.size();
+  EXPECT_GE(s.trajectory.spans.size(), motions);
+  EXPECT_EQ(b.trajectory.spans.size(), 2 * b.moves.size() + 1);
+  EXPECT_LT(b.duration_s, 0.8 * s.duration_s);
+  EXPECT_NEAR(b.bound_s, s.bound_s, 1e-9) << "the same plan, the same rests";
+}
+
 INSTANTIATE_TEST_SUITE_P(SeedScenes, WrittenMotion,
                          ::testing::Values("seed-3-scattered", "seed-4-one-stack", "seed-5-two-stacks"));
 

@@ -24,7 +24,7 @@ namespace {
 
 double ratio(double duration, double bound) { return bound > 0.0 ? duration / bound : 0.0; }
 
-void printMoves(const TaskResult& r) {
+void printMoves(const TaskResult& r, const TaskOptions& o) {
   std::printf("\n  #  block     from                    to                      onto      plan ms  joint rad  tool m"
               "  motion s  bound s  ratio  clear mm\n");
   for (const MoveRecord& m : r.moves) {
@@ -39,6 +39,10 @@ void printMoves(const TaskResult& r) {
                 m.onto.c_str(), m.planning_time_s * 1e3, joint, tool, m.duration_s, m.bound_s,
                 ratio(m.duration_s, m.bound_s), std::isfinite(clearance) ? clearance * 1e3 : 0.0);
   }
+  for (const MoveRecord& m : r.moves)
+    if (m.margin < o.margin)
+      std::printf("move %d kept a %.1f mm margin: its grasp or placement leaves no room for %.1f mm\n", m.index + 1,
+                  m.margin * 1e3, o.margin * 1e3);
   if (r.home_duration_s > 0.0)
     std::printf("     home%91.2f %8.2f %6.2f\n", r.home_duration_s, r.home_bound_s, ratio(r.home_duration_s, r.home_bound_s));
 }
@@ -121,6 +125,7 @@ int runSolve(const std::vector<std::string>& args) {
        "largest distance of a blend from the planned path, rad (joint space)")
       ("margin", po::value<double>()->default_value(TaskOptions{}.margin),
        "clearance kept from the obstacles, the table and other blocks outside the straight tool lines, m")
+      ("strict-margin", "a move that cannot keep the margin fails (default: it keeps half, then none, and says so)")
       ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
       ("out", po::value<std::string>(), "write DIR/solution.json and DIR/trajectory.csv")
       ("html", po::value<std::string>(), "write a self-contained 3D view of the solution (HTML) to this file")
@@ -132,7 +137,7 @@ int runSolve(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "solve",
                      "SCENARIO [--strategy optimal|seed|table] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--timing blend|stop] [--max-deviation R] [--margin M] [--sample-period S] "
+                     "[--seed N] [--attempts N] [--timing blend|stop] [--max-deviation R] [--margin M] [--strict-margin] [--sample-period S] "
                      "[--out DIR] [--html FILE.html] [--quiet]",
                      "Builds the scenario's goal tower: decides the moves, plans every motion, times the trajectory and\n"
                      "re-checks it. Exit 0 solved, 1 not solved (the failing move is reported), 2 bad input.",
@@ -147,6 +152,7 @@ int runSolve(const std::vector<std::string>& args) {
   task.plan = planOptionsFrom(vm, scene);
   task.timing = timingFrom(vm);
   task.margin = vm["margin"].as<double>();
+  task.strict_margin = vm.count("strict-margin") > 0;
   if (!(std::isfinite(task.margin) && task.margin >= 0.0))
     throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));
   task.limits = loadKinematicLimits(defaultLimitsPath());
@@ -172,7 +178,7 @@ int runSolve(const std::vector<std::string>& args) {
                  result.failure.c_str());
     return kExitInterrupted;
   }
-  if (!quiet) printMoves(result);
+  if (!quiet) printMoves(result, task);
   printSummary(result, task);
   if (!out.empty()) {
     writeSolution(out, *scene.robot, scene.scenario, task, result);

@@ -1,6 +1,7 @@
 #include "puma_blocks/planning/via_point_search.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -37,6 +38,8 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
   fromJointVector(from, a);
   fromJointVector(to, b);
   std::optional<std::vector<JointVector>> found;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                              std::chrono::duration<double>(options.time_limit));
   for (double spread : options.spreads) {
     std::vector<Candidate> candidates;
     for (int k = 0; k < options.samples_per_spread; ++k) {
@@ -71,6 +74,7 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const Candidate& x, const Candidate& y) { return x.length < y.length; });
     for (const Candidate& c : candidates) {
+      if (std::chrono::steady_clock::now() > deadline) break;
       bool valid = true;
       ob::State* previous = a;
       ob::State* states[2] = {v, w};

@@ -17,7 +17,7 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Transfers are planned with this padding (see planTransfer).
-double transferPadding(const TaskContext& c) { return c.options->margin + 0.5 * c.options->plan.max_step; }
+double transferPadding(const TaskContext& c) { return c.margin + 0.5 * c.options->plan.max_step; }
 
 /// Partial shortcuts per planned transfer (see PlanOptions): they take the wrist's wandering out of paths round the
 /// wall, which full shortcuts cannot.
@@ -198,7 +198,7 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
                            const JointVector& goal, const std::string& kind, int move, bool& ok,
                            const std::vector<int>& grasp_zone) {
   PlannedMotion m;
-  const double margin = context.options->margin;
+  const double margin = context.margin;
   m.checker = makeChecker(context, world, margin, grasp_zone, 0.0);
   // Clearance is measured from what the margin applies to: the blocks in the grasp zone are left out.
   WorldState measured = world;
@@ -228,8 +228,8 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   m.record.method = r.method == PlanResult::Method::Direct     ? "direct"
                     : r.method == PlanResult::Method::ViaPoint ? "via-point"
                                                                : "planner";
-  if (!ok && context.options->margin > 0.0)
-    m.record.message += " (keeping a " + formatMillimetres(context.options->margin) + " margin)";
+  if (!ok && context.margin > 0.0)
+    m.record.message += " (keeping a " + formatMillimetres(context.margin) + " margin)";
   if (ok) {
     m.segments = polylineSegments(r.waypoints, kind, move);
     // Blended, a transfer runs on into the tool line that follows it; only the return home ends at rest.

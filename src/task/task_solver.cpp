@@ -93,6 +93,7 @@ class TaskRun {
     context_.scenario = &scenario_;
     context_.self_collision = &matrix;
     context_.options = &options_;
+    context_.margin = options_.margin;
     context_.base = scenario.basePose();
     for (const char* finger : {"finger_left", "finger_right"}) {
       const int link = context_.robot->linkIndex(finger);
@@ -106,6 +107,7 @@ class TaskRun {
   JointVector startConfiguration() const;
   Landing landing(const Move& move, const BlocksState& state) const;
   bool executeMoves(const Plan& plan, BlocksState state, JointVector& q);
+  MovePlan planWithMargin(const JointVector& q, const MoveSpec& spec, MoveRecord& rec);
   void record(int move_index, std::vector<PlannedMotion> motions);
   void timeAndCheck();
   void assignTimes(const std::vector<std::pair<int, int>>& ranges);
@@ -190,6 +192,30 @@ void TaskRun::record(int move_index, std::vector<PlannedMotion> motions) {
   }
 }
 
+// The move with the full margin; where its geometry leaves no room for it, with half, then none (unless strict).
+MovePlan TaskRun::planWithMargin(const JointVector& q, const MoveSpec& spec, MoveRecord& rec) {
+  MovePlan plan;
+  double grasps_s = 0.0, planning_s = 0.0, scenes_s = 0.0, ik_s = 0.0, tool_lines_s = 0.0;
+  for (double margin : {options_.margin, 0.5 * options_.margin, 0.0}) {
+    context_.margin = margin;
+    plan = planPickPlace(context_, world_, q, spec);
+    grasps_s += plan.grasps_s;
+    planning_s += plan.planning_s;
+    scenes_s += plan.scenes_s;
+    ik_s += plan.ik_s;
+    tool_lines_s += plan.tool_lines_s;
+    rec.margin = margin;
+    if (plan.ok || options_.strict_margin || options_.margin == 0.0) break;
+  }
+  context_.margin = options_.margin;
+  plan.grasps_s = grasps_s;
+  plan.planning_s = planning_s;
+  plan.scenes_s = scenes_s;
+  plan.ik_s = ik_s;
+  plan.tool_lines_s = tool_lines_s;
+  return plan;
+}
+
 bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) {
   constexpr int kMaxSpotsTried = 6;
   const int n = static_cast<int>(plan.moves.size());
@@ -207,7 +233,7 @@ bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) 
     int tried = 0;
     for (const Eigen::Vector3d& to : landing.candidates) {
       if (++tried > kMaxSpotsTried) break;
-      MovePlan attempt = planPickPlace(context_, world_, q, MoveSpec{k, move.block, to, landing.support});
+      MovePlan attempt = planWithMargin(q, MoveSpec{k, move.block, to, landing.support}, rec);
       result_.timing.grasps_s += attempt.grasps_s;
       result_.timing.scenes_s += attempt.scenes_s;
       result_.timing.ik_s += attempt.ik_s;
@@ -274,8 +300,15 @@ TaskResult TaskRun::run() {
     bool home_ok = false;
     std::vector<int> zone;
     if (context_.last_released >= 0) zone.push_back(context_.last_released);
-    PlannedMotion home = planTransfer(context_, world_, q, startConfiguration(), "home", -1, home_ok, zone);
-    result_.timing.planning_s += home.record.planning_time_s;
+    PlannedMotion home;
+    for (double margin : {options_.margin, 0.5 * options_.margin, 0.0}) {
+      context_.margin = margin;
+      home = planTransfer(context_, world_, q, startConfiguration(), "home", -1, home_ok, zone);
+      result_.timing.planning_s += home.record.planning_time_s;
+      result_.home_margin = margin;
+      if (home_ok || options_.strict_margin || options_.margin == 0.0) break;
+    }
+    context_.margin = options_.margin;
     if (home_ok) {
       record(-1, {home});
     } else {

@@ -51,7 +51,7 @@ struct PlanResult {
   bool direct = false;                 ///< the straight motion was free: no planner ran
   /// How the path was found: the straight motion, a via point (PlanOptions::via_points), or the planner.
   enum class Method { Direct, ViaPoint, Planner };
-  Method method = Method::Planner;
+  Method method = Method::Planner;  ///< how `waypoints` was found
   int attempts = 0;                    ///< planner runs made (PlanOptions::attempts, fewer when one failed)
 
   bool solved() const { return status == Status::Exact; }

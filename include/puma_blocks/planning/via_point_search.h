@@ -19,6 +19,9 @@ struct ViaPointOptions {
   int samples_per_spread = 40;               ///< via points drawn at each spread
   std::vector<double> spreads{0.3, 0.6, 1.0, 1.5};  ///< rad: standard deviations per joint, tried in order
   std::uint64_t seed = 1;                    ///< the draws are a function of this seed
+  /// s: the search gives up after this long, like a planner at its time limit (only then does the result depend
+  /// on the machine's speed).
+  double time_limit = 1.0;
 };
 
 /// \brief The shortest path through one or two via points whose straight motions are valid (si's motion

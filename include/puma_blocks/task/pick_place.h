@@ -22,7 +22,10 @@ struct TaskContext {
   Pose base = Pose::Identity();
   std::vector<int> finger_links;   ///< links allowed to touch a block being grasped or released
   std::uint64_t motions_planned = 0;  ///< seeds each planned motion: deriveSeed(plan.seed, this count)
-  int last_released = -1;  ///< the block the last move set down (the next transfer starts above it), or -1
+  int last_released = -1;
+  /// The margin the transfers being planned keep: TaskOptions::margin, or less for a move whose grasp or
+  /// placement leaves no room for it (see TaskOptions::margin).
+  double margin = 0.0;  ///< the block the last move set down (the next transfer starts above it), or -1
 };
 
 /// \brief A block to move: from where (and what it stands on) to where (and onto what).
@@ -65,7 +68,7 @@ ObjectId supportOf(const Scenario& scenario, const WorldState& world, int block)
 /// \brief Plans a pick and place of `move.block` from where `world` has it, starting at configuration `q`.
 MovePlan planPickPlace(TaskContext& context, const WorldState& world, const JointVector& q, const MoveSpec& move);
 
-/// \brief A planned transfer (no grasp change) from q to goal on `world`, keeping TaskOptions::margin from
+/// \brief A planned transfer (no grasp change) from q to goal on `world`, keeping TaskContext::margin from
 /// everything but the blocks in `grasp_zone` (the ones it starts or ends above). Also used for the return home.
 PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const JointVector& q,
                            const JointVector& goal, const std::string& kind, int move, bool& ok,

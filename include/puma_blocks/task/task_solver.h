@@ -45,9 +45,12 @@ struct TaskOptions {
   TimingOptions timing = taskTiming();  ///< sampling period, blending
   double check_step = 0.0025;        ///< m: resolution of the final re-check where it checks state by state
   /// m: the clearance the arm and a held block keep from everything in the scene (obstacles, table, other
-  /// blocks) outside the grasp zone, i.e. on every motion but the straight tool lines. Transfers are planned
-  /// and re-checked with it; a move whose transfer cannot keep it fails, saying so.
+  /// blocks) outside the grasp zone, i.e. on every motion but the straight tool lines and from every block but
+  /// the one being picked or just released. Transfers are planned and re-checked with it. A move that cannot keep
+  /// it (a block beside the wall whose approach pose comes closer) is tried again with half of it, then with none,
+  /// and reports the margin it kept (MoveRecord::margin); with `strict_margin` it fails instead.
   double margin = 0.005;
+  bool strict_margin = false;  ///< a move that cannot keep `margin` fails instead of keeping less
   /// Tool height (m) above each grasp and release within which the tool moves straight along the vertical:
   /// corners below it are rounded by no more than kStraightDeviation, so the tool stays on the line.
   double straight_height = 0.05;
@@ -82,6 +85,7 @@ struct MoveRecord {
   double path_length = 0.0;      ///< sum over its motions
   /// s: from the rest before its grasp (the previous release, or the start) to its release.
   double duration_s = 0.0;
+  double margin = 0.0;  ///< m: the margin its transfers kept (TaskOptions::margin unless it left no room)
   /// s: the rest-to-rest lower bound over the same rests (restToRestBound: to the grasp, to the release).
   double bound_s = 0.0;
 };
@@ -125,6 +129,7 @@ struct TaskResult {
   double bound_s = 0.0;          ///< s, rest-to-rest lower bound through the start, each grasp and release, the end
   double home_duration_s = 0.0;  ///< s, from the last release to the end (the return home)
   double home_bound_s = 0.0;     ///< s, the lower bound of that stretch
+  double home_margin = 0.0;      ///< m, the margin the return home kept
   int blends_reduced = 0;  ///< corners whose blend the re-check made smaller (or a stop) because it collided
   std::uint64_t checked_states = 0;  ///< states the final re-check checked one by one
   std::uint64_t recheck_bounds = 0;  ///< distance bounds by which it proved stretches free (trajectory_recheck.h)

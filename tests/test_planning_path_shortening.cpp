@@ -1,0 +1,104 @@
+// Shorter transfers: the straight motion when it is free, via points round the wall, partial shortcuts. Over
+// fixed seeds on the across-the-wall query: every path, planned on the scene padded by half the planner's step as
+// solve plans it, is valid on the scene itself re-checked at a fifth of that step, and the shortening makes paths
+// shorter than the planner's shortcut paths.
+
+#include <algorithm>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "planning_queries.h"
+#include "puma_blocks/planning/motion_planner.h"
+#include "test_collision_support.h"
+
+namespace puma_blocks {
+namespace {
+
+std::shared_ptr<const CollisionChecker> seedScene(double padding = 0.0) {
+  return std::make_shared<const CollisionChecker>(test::seedSceneChecker(padding, false));
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void expectValidAtFineResolution(const CollisionChecker& checker, const PlanResult& r, const PlanOptions& o) {
+  for (std::size_t i = 1; i < r.waypoints.size(); ++i)
+    ASSERT_TRUE(straightMotionValid(checker, r.waypoints[i - 1], r.waypoints[i], 0.2 * o.max_step)) << "edge " << i;
+}
+
+TEST(PathShortening, AFreeStraightMotionIsThePathAndNoPlannerRuns) {
+  const auto checker = seedScene();
+  PlanOptions o;
+  o.direct_first = true;
+  const JointVector a = testing_support::aboveBlocks();
+  JointVector b = a;
+  b[0] += 0.1;
+  b[5] -= 0.2;
+  const PlanResult r = planMotion(checker, a, b, o);
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.method, PlanResult::Method::Direct);
+  ASSERT_EQ(r.waypoints.size(), 2u);
+  EXPECT_NEAR(r.path_length, pathLength({a, b}), 1e-12);
+}
+
+TEST(PathShortening, ViaPointsAndPartialShortcutsShortenTheWayRoundTheWall) {
+  const auto checker = seedScene(0.5 * PlanOptions{}.max_step);
+  const auto scene = seedScene();
+  std::vector<double> plain, shortened;
+  int via = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    PlanOptions o;
+    o.seed = seed;
+    o.interpolate = false;
+    o.direct_first = true;
+    const PlanResult before = planMotion(checker, testing_support::aboveBlocks(), testing_support::aboveDestination(), o);
+    ASSERT_TRUE(before.solved()) << "seed " << seed;
+    EXPECT_EQ(before.method, PlanResult::Method::Planner) << "the straight motion goes through the wall";
+    o.via_points = 120;
+    o.partial_shortcuts = 20;
+    const PlanResult after = planMotion(checker, testing_support::aboveBlocks(), testing_support::aboveDestination(), o);
+    ASSERT_TRUE(after.solved()) << "seed " << seed;
+    expectValidAtFineResolution(*scene, after, o);
+    via += after.method == PlanResult::Method::ViaPoint;
+    plain.push_back(before.path_length);
+    shortened.push_back(after.path_length);
+  }
+  EXPECT_GE(via, 7) << "via points found the way in too few seeds";
+  EXPECT_LT(median(shortened), 0.6 * median(plain));
+}
+
+TEST(PathShortening, TheSameSeedGivesTheSamePath) {
+  const auto checker = seedScene();
+  PlanOptions o;
+  o.seed = 5;
+  o.via_points = 120;
+  o.partial_shortcuts = 20;
+  o.attempts = 2;
+  const PlanResult a = planMotion(checker, testing_support::aboveBlocks(), testing_support::aboveDestination(), o);
+  const PlanResult b = planMotion(checker, testing_support::aboveBlocks(), testing_support::aboveDestination(), o);
+  ASSERT_TRUE(a.solved());
+  ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
+  for (std::size_t i = 0; i < a.waypoints.size(); ++i)
+    for (std::size_t j = 0; j < kDof; ++j) EXPECT_EQ(a.waypoints[i][j], b.waypoints[i][j]);
+}
+
+TEST(PathShortening, MoreAttemptsNeverGiveALongerPath) {
+  const auto checker = seedScene();
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    PlanOptions o;
+    o.seed = seed;
+    o.interpolate = false;
+    const PlanResult one = planMotion(checker, testing_support::aboveBlocks(), testing_support::aboveDestination(), o);
+    o.attempts = 3;
+    const PlanResult three = planMotion(checker, testing_support::aboveBlocks(), testing_support::aboveDestination(), o);
+    ASSERT_TRUE(one.solved() && three.solved());
+    EXPECT_LE(three.path_length, one.path_length + 1e-12) << "seed " << seed;
+    EXPECT_EQ(three.attempts, 3);
+  }
+}
+
+}  // namespace
+}  // namespace puma_blocks
