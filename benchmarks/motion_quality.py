@@ -10,7 +10,7 @@ d / v_j + v_j / a_j). It is computed here from the written trajectory (rests fou
 script measures a binary that does not report it.
 
 Generated scenes (--generated N, half with the seed's wall and shelf, half without obstacles; seeded by --seed):
-1 to 3 columns of 1 to 3 blocks on the blocks' side of the wall (x 0.08..0.42, y 0.56..0.84, columns at least
+1 to 3 columns of 1 to 3 blocks on the blocks' side of the wall (x 0.08..0.40, y 0.56..0.76, columns at least
 9 cm apart), every block in a tower at (-0.25, 0.62) in a random order.
 
 Prints a Markdown table, a row a scene, and a summary; --csv FILE also writes the rows.
@@ -23,6 +23,7 @@ import json
 import math
 import os
 import random
+import re
 import statistics
 import subprocess
 import sys
@@ -56,7 +57,7 @@ def rest_bound(p, q):
 def generated_scene(index, rng, obstacles):
     columns = []
     while len(columns) < rng.randint(1, 3):
-        x, y = rng.uniform(0.08, 0.42), rng.uniform(0.56, 0.84)
+        x, y = rng.uniform(0.08, 0.40), rng.uniform(0.56, 0.76)
         if all(math.hypot(x - cx, y - cy) >= 0.09 for cx, cy in columns):
             columns.append((x, y))
     blocks = []
@@ -82,7 +83,7 @@ def generated_scene(index, rng, obstacles):
 
 
 def has_obstacles(path):
-    return "obstacles:" in open(path).read() and "obstacles: []" not in open(path).read()
+    return re.search(r"^obstacles:\s*\n\s+- ", open(path).read(), re.M) is not None
 
 
 def measure(binary, scene, extra, runs, out_dir):

@@ -58,7 +58,7 @@ void fillStates(const og::PathGeometric& path, std::vector<JointVector>& out) {
 // Fixed-effort rounds of OMPL's simplifier (not a time budget, so that the result does not depend on the
 // machine's speed), repeated while a round still shortens the path by more than 1 %.
 void shorten(og::PathSimplifier& simplifier, og::PathGeometric& path) {
-  constexpr int kMaxRounds = 6;
+  constexpr int kMaxRounds = 3;
   constexpr double kProgress = 0.99;
   for (int round = 0; round < kMaxRounds; ++round) {
     const double before = path.length();

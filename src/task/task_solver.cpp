@@ -427,7 +427,8 @@ void TaskRun::measureMotions() {
   for (std::size_t i = 1; i < n; ++i)
     own[i] = 0.5 * (motions_[i - 1].record.t_end + motions_[i].record.t_start);
   constexpr double kLengthStep = 0.01;  // s between the states whose distances are summed
-  constexpr int kClearanceSamples = 40;
+  // Distance queries cost ~10 us each: transfers get 24 samples, tool lines (short, slow) 6.
+  constexpr int kTransferClearanceSamples = 24, kToolLineClearanceSamples = 6;
   double min_clearance = std::numeric_limits<double>::infinity();
   std::map<int, std::size_t> record_index;
   for (std::size_t i = 0; i < n; ++i) {
@@ -448,7 +449,8 @@ void TaskRun::measureMotions() {
     // Clearance from the scene as it is (the checker's padding is the margin, added back).
     const auto [a, b] = sampleCover(trajectory, rec.t_start, rec.t_end);
     const CollisionChecker& scene = m.clearance_checker ? *m.clearance_checker : *m.checker;
-    rec.min_clearance = sampledClearance(scene, trajectory, a, b, kClearanceSamples,
+    const int samples = rec.planner == "tool-line" ? kToolLineClearanceSamples : kTransferClearanceSamples;
+    rec.min_clearance = sampledClearance(scene, trajectory, a, b, samples,
                                          std::numeric_limits<double>::infinity());
     if (rec.planner != "tool-line") min_clearance = std::min(min_clearance, rec.min_clearance);
     if (motion_move_[i] >= 0) {

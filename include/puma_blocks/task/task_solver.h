@@ -64,7 +64,7 @@ struct MotionRecord {
   std::string planner;   ///< the OMPL planner, or "tool-line" for straight tool motions
   std::string status;    ///< exact / failed / ... (PlanResult status), "valid" for tool lines
   std::string method;    ///< transfers: "direct" (the straight motion), "via-point" or "planner" (PlanResult::Method)
-  double planning_time_s = 0.0;
+  double planning_time_s = 0.0;  ///< s: the search (straight line, via points or planner) and the shortening
   double path_length = 0.0;  ///< rad, joint space, of the planned path (the polyline, before blending)
   double t_start = 0.0, t_end = 0.0;  ///< s, in the timed trajectory (blend arcs shared with a neighbour included)
   double joint_length = 0.0;     ///< rad, joint space, of what is executed (blends included; shared arcs split)
