@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
-# One program per bench_*.cpp. KDL is linked before OMPL (see ENGINEERING.md, link-order trap).
+# One program per bench_*.cpp. KDL is linked before OMPL (see docs/puma560-kinematics.md, link-order trap).
 file(GLOB PUMA_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(src ${PUMA_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)

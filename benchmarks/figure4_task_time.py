@@ -3,7 +3,7 @@
 its three initial arrangements, 10 trials each (seeds 1..10), RRTConnect for every transfer.
 
 Scenes are generated into a temporary folder (kept with --keep), each like the seed's scenes (table, wall, shelf,
-destination at (-0.25, 0.62); ../shared/seed/scenes.md):
+destination at (-0.25, 0.62); docs/seed-report.md):
   separate   blocks alone on the table, in two rows on the blocks' side of the wall (the seed's 3-block positions
              first); goal: the tower in order of distance from the wall (as seed-3-scattered)
   one-stack  one column at (0.25, 0.6); goal: the column reversed (as seed-4-one-stack)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Plots figure4_task_time's CSV like the seed's Figure 4 (whole-task time against blocks, per arrangement), with
-the seed's bars for 3 to 5 blocks (../shared/seed/scenes.md) beside ours and our move counts above our bars.
+the seed's bars for 3 to 5 blocks (docs/seed-report.md) beside ours and our move counts above our bars.
 Also prints the table (markdown) that RESULTS.md shows.
 
 Usage: plot_figure4.py figure4_task_time.csv figure4_task_time.png [table.md]
@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ARRANGEMENTS = [("separate", "all separate", "tab:green"), ("one-stack", "one stack", "tab:blue"),
                 ("two-stacks", "two stacks", "tab:orange")]
-# The seed's Figure 4 (seconds, 2.2 GHz i5, read off its bars; ../shared/seed/scenes.md).
+# The seed's Figure 4 (seconds, 2.2 GHz i5, read off its bars; docs/seed-report.md).
 SEED = {"separate": {3: 7.4, 4: 7.8, 5: 9.7}, "one-stack": {3: 8.1, 4: 11.0, 5: 16.0},
         "two-stacks": {3: 8.6, 4: 12.4, 5: 20.5}}
 

@@ -1,5 +1,5 @@
 # 8 blocks in three stacks (3, 3, 2) on the seed's table, with the seed's wall and shelf
-# (/work/shared/seed/scenes.md). Our own scene, larger than the seed's.
+# (docs/seed-report.md). Our own scene, larger than the seed's.
 # Every block is on the x > 0 side, its centre at least 9 cm from the wall's face (a top-down grasp needs
 # about 6 cm: near-wall.yaml), and within 0.69 m of the shoulder (the Puma's wrist reaches 0.86 m).
 # The finished 8-block tower is 0.48 m tall, 0.31 m under the shelf: room for the gripper (its grasp point

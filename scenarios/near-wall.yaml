@@ -1,4 +1,4 @@
-# 5 blocks right beside the wall, with the seed's wall and shelf (/work/shared/seed/scenes.md). Our own scene:
+# 5 blocks right beside the wall, with the seed's wall and shelf (docs/seed-report.md). Our own scene:
 # it tests grasps and placements in tight clearance. The block centres stand at x = 0.075, 65 mm from the
 # wall's face (x = 0.01), 35 mm between a block and the wall: about as close as a top-down grasp allows here.
 # Measured with `puma-blocks solve` (seed 1), moving one stack nearer at a time: the grasp first exists at

@@ -1,5 +1,5 @@
 # The seed report's configuration 2 ("one stack"), 4 blocks, with both obstacles.
-# Numbers from /work/shared/seed/scenes.md: one column at (0.25, 0.6), bottom to top green, blue, white, red.
+# Numbers from docs/seed-report.md: one column at (0.25, 0.6), bottom to top green, blue, white, red.
 # The seed did not state the desired output for this scene; the goal below (the column reversed) is our choice.
 name: seed-4-one-stack
 robot:

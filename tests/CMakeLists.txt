@@ -3,7 +3,7 @@ find_package(orocos_kdl REQUIRED)
 include(GoogleTest)
 
 # One executable per test file, named after it. Files named test_kdl_* also link Orocos KDL,
-# which must come before OMPL on the link line (both export Eigen's JacobiSVD; see ENGINEERING.md).
+# which must come before OMPL on the link line (both export Eigen's JacobiSVD; see docs/puma560-kinematics.md).
 file(GLOB PUMA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${PUMA_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)

@@ -1,5 +1,5 @@
 #pragma once
-// The seed's five-block, two-stack scene (shared/seed/scenes.md, scenarios/seed-5-two-stacks.yaml) built in
+// The seed's five-block, two-stack scene (docs/seed-report.md, scenarios/seed-5-two-stacks.yaml) built in
 // code, for the tests and benchmarks that must not depend on the scenario loader: table, wall, shelf; a column
 // at (0.25, 0.6) green, blue, white from z = 0.03 up; a column at (0.15, 0.6) yellow, red; the tower green,
 // yellow, white, red, blue at (-0.25, 0.62).

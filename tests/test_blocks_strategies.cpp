@@ -206,7 +206,7 @@ TEST(OptimalStrategy, IsDeterministic) {
   for (std::size_t i = 0; i < p1.count(); ++i) EXPECT_EQ(describe(p1.moves[i]), describe(p2.moves[i]));
 }
 
-// --- The seed's scenes (scenes.md), from positions through identifyStacks ---
+// --- The seed's scenes (docs/seed-report.md), from positions through identifyStacks ---
 
 constexpr double kRadius = 0.03;
 constexpr double kHeight = 0.06;

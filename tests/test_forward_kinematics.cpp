@@ -1,5 +1,5 @@
-// Forward kinematics against an independent reference: the standard-DH product of the ENGINEERING.md table,
-// typed in here and multiplied as plain 4x4 matrices (not the model's table, not our kernel).
+// Forward kinematics against an independent reference: the standard-DH product of the docs/puma560-kinematics.md
+// table, typed in here and multiplied as plain 4x4 matrices (not the model's table, not our kernel).
 
 #include <cmath>
 #include <random>
@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// ENGINEERING.md, "The Puma 560": d, a, alpha of rows 1..6.
+// docs/puma560-kinematics.md: d, a, alpha of rows 1..6.
 constexpr double kD[6] = {0.0, 0.0, 0.15005, 0.4318, 0.0, 0.0};
 constexpr double kA[6] = {0.0, 0.4318, 0.0203, 0.0, 0.0, 0.0};
 constexpr double kAlpha[6] = {kPi / 2, 0.0, -kPi / 2, kPi / 2, -kPi / 2, 0.0};

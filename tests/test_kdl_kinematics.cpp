@@ -84,7 +84,7 @@ TEST_F(KdlKinematics, RecursiveFkAgreesWithOursForFlangeAndTool) {
 // limits. Whenever LMA's answer (taken modulo 2 pi) is inside the limits, it must be one of ours.
 TEST_F(KdlKinematics, LmaSolutionsInsideTheLimitsAreAmongOurClosedFormSolutions) {
   const KDL::Chain chain = kdl_ref::kdlChainFromModel(model, model.flangeLink());
-  // eps = 1e-10 as in ENGINEERING.md; LMA then stops within ~1e-5 rad of the exact configuration.
+  // eps = 1e-10 as in docs/puma560-kinematics.md; LMA then stops within ~1e-5 rad of the exact configuration.
   KDL::ChainIkSolverPos_LMA lma(chain, 1e-10, 500, 1e-15);
   std::mt19937_64 rng(22);
   IkSolutions solutions;

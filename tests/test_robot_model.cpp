@@ -18,7 +18,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-// The table of ENGINEERING.md ("The Puma 560"), typed in here independently of the URDF.
+// The table of docs/puma560-kinematics.md, typed in here independently of the URDF.
 struct EngineeringRow {
   double d, a, alpha, lower_deg, upper_deg;
 };

@@ -85,7 +85,7 @@ TEST(ShippedScenarios, AllLoadAndValidateWithAGoalNamingEveryBlock) {
 }
 
 TEST(ShippedScenarios, SeedFiveHasTheSeedsNumbers) {
-  // Independent source: /work/shared/seed/scenes.md, configuration 3.
+  // Independent source: docs/seed-report.md, configuration 3.
   const Scenario s = loadScenario(sourceDir() + "/scenarios/seed-5-two-stacks.yaml");
   EXPECT_EQ(s.base, Eigen::Vector3d(0.0, 0.0, 0.371));
   EXPECT_EQ(s.table.center, Eigen::Vector3d(0.0, 0.7, -0.01));

@@ -1,5 +1,5 @@
 #pragma once
-// Test fixture for the viewer: the seed's five-block, two-stack scene built in code (shared/seed/scenes.md),
+// Test fixture for the viewer: the seed's five-block, two-stack scene built in code (docs/seed-report.md),
 // and a synthetic but physically consistent solution for it made from real parts: tool-down configurations
 // from a damped-least-squares inverse kinematics over our FK, a trajectory through them, blocks attached at
 // the tool pose our FK gives. It is not a plan: the motion between configurations is a straight line in

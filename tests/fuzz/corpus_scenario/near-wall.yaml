@@ -1,8 +1,8 @@
 # 5 blocks right beside the wall (centres at x = 0.08..0.09: 40 to 50 mm between a block and the wall's
 # face at x = 0.01; closer than 40 mm no top-down grasp exists, since the forearm, 9 cm wide, runs along the
-# wall's face when the wrist is straight above the block), with the seed's wall and shelf (/work/shared/seed/scenes.md). Our own scene: it tests
-# grasps and placements in tight clearance. The gripper's fingers reach 42 mm from the tool axis, so a block
-# here can only be grasped with the fingers along y, and the stacks are 85 mm apart in y to leave them room.
+# wall's face when the wrist is straight above the block), with the seed's wall and shelf (docs/seed-report.md). Our
+# own scene: it tests grasps and placements in tight clearance. The gripper's fingers reach 42 mm from the tool axis,
+# so a block here can only be grasped with the fingers along y, and the stacks are 85 mm apart in y to leave them room.
 name: near-wall
 robot:
   urdf: puma560/puma560.urdf

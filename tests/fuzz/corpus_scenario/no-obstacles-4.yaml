@@ -1,5 +1,5 @@
 # 4 blocks (one stack of two, two alone) on the seed's table with no obstacles: a small scene for quick
-# tests. Our own scene; table and robot placement as in /work/shared/seed/scenes.md.
+# tests. Our own scene; table and robot placement as in docs/seed-report.md.
 name: no-obstacles-4
 robot:
   urdf: puma560/puma560.urdf

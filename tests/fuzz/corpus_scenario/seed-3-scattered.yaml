@@ -1,8 +1,8 @@
 # The seed report's configuration 1 ("all separate"), 3 blocks, with both obstacles.
-# Numbers from /work/shared/seed/scenes.md (the original experiment's environment files): table top at z = 0,
+# Numbers from docs/seed-report.md (the original experiment's environment files): table top at z = 0,
 # Puma 560 shoulder (DH frame 0) at (0, 0, 0.371), wall at x = 0, shelf at z = 0.8, destination (-0.25, 0.62).
 # Goal: the report's Figure 1 example, top red, middle green, base blue.
-# scenes.md's example x positions are 0.25, 0.15, 0.05; at x = 0.05 (1 cm from the wall's face) no top-down
+# The seed's example x positions are 0.25, 0.15, 0.05; at x = 0.05 (1 cm from the wall's face) no top-down
 # grasp exists: with the wrist centre 0.175 m straight above the block, the forearm (9 cm wide) runs along the
 # wall's face and hits it for every yaw and IK branch (measured: the first collision-free grasps appear at
 # x = 0.08). So the blocks stand at x = 0.25, 0.165, 0.08, keeping the seed's even spacing.

@@ -1,5 +1,5 @@
 # The seed report's configuration 3 ("two stacks"), 5 blocks, both obstacles present.
-# Numbers from /work/shared/seed/scenes.md: column at (0.25, 0.6) bottom to top green, blue, white; column at
+# Numbers from docs/seed-report.md: column at (0.25, 0.6) bottom to top green, blue, white; column at
 # (0.15, 0.6) bottom to top yellow, red. The goal is the seed's desired output for 5 blocks, bottom to top
 # green, yellow, white, red, blue (the original's "BRWAG", read top to bottom).
 name: seed-5-two-stacks
