@@ -146,7 +146,7 @@ TEST(BlendRepair, ABlendThatClipsTheWallIsCaughtAndRoundedLess) {
   RecheckOptions recheck;
   recheck.check_step = 0.001;
   recheck.acceleration = limits.accelerationLimits();
-  auto collisions = [&](const Trajectory& t) {
+  auto collisions = [&](const Trajectory& t, const std::vector<int>& = {}) {
     std::vector<double> times;
     const RecheckResult r = recheckTrajectory(*checker, t, 0.0, t.duration(), recheck);
     if (!r.valid) times.push_back(r.t);

@@ -75,15 +75,28 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
                      [](const Candidate& x, const Candidate& y) { return x.length < y.length; });
     for (const Candidate& c : candidates) {
       if (std::chrono::steady_clock::now() > deadline) break;
+      // The path's states: from, the vias, to. Edges are checked most-likely-to-fail first: the one between the
+      // two via points (it passes the obstacle) or, with one via point, the longer; a valid edge costs the most.
+      std::vector<ob::State*> states{a};
+      ob::State* vias[2] = {v, w};
       bool valid = true;
-      ob::State* previous = a;
-      ob::State* states[2] = {v, w};
       for (std::size_t i = 0; valid && i < c.vias.size(); ++i) {
-        fromJointVector(c.vias[i], states[i]);
-        valid = si.isValid(states[i]) && si.checkMotion(previous, states[i]);
-        previous = states[i];
+        fromJointVector(c.vias[i], vias[i]);
+        valid = si.isValid(vias[i]);
+        states.push_back(vias[i]);
       }
-      if (valid && si.checkMotion(previous, b)) {
+      states.push_back(b);
+      if (!valid) continue;
+      std::vector<std::size_t> order;  // edge k joins states[k] and states[k + 1]
+      if (c.vias.size() == 2) {
+        order = {1, 0, 2};
+      } else {
+        const bool first_longer = distance(from, c.vias[0]) > distance(c.vias[0], to);
+        order = first_longer ? std::vector<std::size_t>{0, 1} : std::vector<std::size_t>{1, 0};
+      }
+      for (std::size_t k : order)
+        if (valid) valid = si.checkMotion(states[k], states[k + 1]);
+      if (valid) {
         found = std::vector<JointVector>{from};
         found->insert(found->end(), c.vias.begin(), c.vias.end());
         found->push_back(to);

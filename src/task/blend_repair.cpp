@@ -27,12 +27,15 @@ const Trajectory::Blend* blendAt(const Trajectory& trajectory, double t, double 
 
 BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const KinematicLimits& limits,
                                 const TimingOptions& options,
-                                const std::function<std::vector<double>(const Trajectory&)>& check, int max_rounds) {
+                                const std::function<std::vector<double>(const Trajectory&, const std::vector<int>&)>& check,
+                                int max_rounds) {
   BlendRepair out;
+  std::vector<int> changed(segments.size());
+  for (std::size_t k = 0; k < segments.size(); ++k) changed[k] = static_cast<int>(k);
   for (;;) {
     out.trajectory = timeParameterize(segments, limits, options);
     ++out.rounds;
-    out.collisions = check(out.trajectory);
+    out.collisions = check(out.trajectory, changed);
     if (out.collisions.empty() || !options.blend || out.rounds > max_rounds) return out;
     std::vector<int> reduced;  // each corner once a round
     for (double t : out.collisions) {
@@ -45,6 +48,7 @@ BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const Kinema
     }
     if (reduced.empty()) return out;
     out.reduced += static_cast<int>(reduced.size());
+    changed = reduced;
   }
 }
 

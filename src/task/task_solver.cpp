@@ -111,7 +111,7 @@ class TaskRun {
   void record(int move_index, std::vector<PlannedMotion> motions);
   void timeAndCheck();
   void assignTimes(const std::vector<std::pair<int, int>>& ranges);
-  std::vector<CheckFailure> checkTrajectory();
+  std::vector<CheckFailure> checkTrajectory(std::vector<bool>& valid);
   void reportCheckFailure(std::size_t motion, double t, const JointVector& q);
   void measureMotions();
   void measureDurations();
@@ -325,6 +325,16 @@ TaskResult TaskRun::run() {
   return std::move(result_);
 }
 
+// Whether a segment in `changed` lies in a span that the motion with segments `range` is part of.
+bool spanChanged(const Trajectory& t, const std::pair<int, int>& range, const std::vector<int>& changed) {
+  for (const Trajectory::Span& span : t.spans) {
+    if (span.last_segment < range.first || span.first_segment > range.second) continue;
+    for (int k : changed)
+      if (k >= span.first_segment && k <= span.last_segment) return true;
+  }
+  return false;
+}
+
 void TaskRun::timeAndCheck() {
   const Clock::time_point t0 = Clock::now();
   std::vector<PathSegment> segments;
@@ -337,16 +347,21 @@ void TaskRun::timeAndCheck() {
   if (segments.empty()) return;
   double check_s = 0.0;
   std::vector<CheckFailure> failures;
-  const BlendRepair repaired = timeWithBlendRepair(segments, options_.limits, options_.timing, [&](const Trajectory& t) {
-    result_.trajectory = t;
-    assignTimes(ranges);
-    const Clock::time_point t1 = Clock::now();
-    failures = checkTrajectory();
-    check_s += secondsSince(t1);
-    std::vector<double> times;
-    for (const CheckFailure& f : failures) times.push_back(f.t);
-    return times;
-  });
+  // Only the spans whose corners changed are checked again: the others' geometry is the same.
+  std::vector<bool> motion_valid(motions_.size(), false);
+  const BlendRepair repaired = timeWithBlendRepair(
+      segments, options_.limits, options_.timing, [&](const Trajectory& t, const std::vector<int>& changed) {
+        result_.trajectory = t;
+        assignTimes(ranges);
+        const Clock::time_point t1 = Clock::now();
+        for (std::size_t i = 0; i < motions_.size(); ++i)
+          if (motion_valid[i] && spanChanged(t, ranges[i], changed)) motion_valid[i] = false;
+        failures = checkTrajectory(motion_valid);
+        check_s += secondsSince(t1);
+        std::vector<double> times;
+        for (const CheckFailure& f : failures) times.push_back(f.t);
+        return times;
+      });
   result_.trajectory = repaired.trajectory;
   result_.blends_reduced = repaired.reduced;
   if (!failures.empty()) reportCheckFailure(failures.front().motion, failures.front().t, failures.front().q);
@@ -395,23 +410,26 @@ void TaskRun::reportCheckFailure(std::size_t motion, double t, const JointVector
   result_.failed_move = motion_move_[motion];
 }
 
-// The first collision of every motion that has one (in order), empty when the trajectory is free.
-std::vector<CheckFailure> TaskRun::checkTrajectory() {
+// The first collision of every motion that has one (in order), empty when the trajectory is free. Motions marked
+// valid are skipped; those found free are marked.
+std::vector<CheckFailure> TaskRun::checkTrajectory(std::vector<bool>& valid) {
   // Every motion re-checked on its own scene, along the timed trajectory: continuously where distance bounds
   // vouch for it, state by state finer than the planner checked where they cannot.
   RecheckOptions recheck;
   recheck.check_step = options_.check_step;
   recheck.acceleration = options_.limits.accelerationLimits();
-  result_.checked_states = 0;
-  result_.recheck_bounds = 0;
   std::vector<CheckFailure> failures;
   for (std::size_t index = 0; index < motions_.size(); ++index) {
+    if (valid[index]) continue;
     const PlannedMotion& m = motions_[index];
     const auto [a, b] = sampleCover(result_.trajectory, m.record.t_start, m.record.t_end);
     const RecheckResult r = recheckTrajectory(*m.checker, result_.trajectory, a, b, recheck);
     result_.checked_states += r.exact_checks;
     result_.recheck_bounds += r.bounds;
-    if (!r.valid) failures.push_back(CheckFailure{index, r.t, r.q});
+    if (!r.valid)
+      failures.push_back(CheckFailure{index, r.t, r.q});
+    else
+      valid[index] = true;
   }
   return failures;
 }

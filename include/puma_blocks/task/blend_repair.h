@@ -21,13 +21,14 @@ struct BlendRepair {
 };
 
 /// \brief Times `segments` with `options`, checks the result with `check` (the times of colliding states it
-/// finds, empty when free), and while a collision lies on a blend arc (within one sample period of it) sets that
+/// finds, empty when free; its second argument lists the segments whose corner changed since the last check, all
+/// of them the first time, so that a caller may skip the spans whose geometry is the same), and while a collision lies on a blend arc (within one sample period of it) sets that
 /// corner's PathSegment::blend_deviation to a quarter of what it was (0, a stop, below 1e-3 rad) and times again,
 /// at most `max_rounds` times. A collision off every arc (the polyline itself) ends the loop: the caller reports
 /// it. `segments` is left with the deviations used last. Without blending it times and checks once.
 BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const KinematicLimits& limits,
                                 const TimingOptions& options,
-                                const std::function<std::vector<double>(const Trajectory&)>& check,
+                                const std::function<std::vector<double>(const Trajectory&, const std::vector<int>&)>& check,
                                 int max_rounds = 64);
 
 }  // namespace puma_blocks
