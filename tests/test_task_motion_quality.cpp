@@ -126,6 +126,21 @@ TEST(StopTiming, KeepsTheRestToRestTimingForComparisonAndIsSlower) {
   EXPECT_NEAR(b.bound_s, s.bound_s, 1e-9) << "the same plan, the same rests";
 }
 
+TEST(PlannerOnly, PlansEveryTransferWithTheNamedPlanner) {
+  Fixture f = load("seed-3-scattered");
+  const TaskResult shortcut = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  f.options.planner_only = true;
+  const TaskResult planned = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(shortcut.solved && planned.solved) << shortcut.failure << planned.failure;
+  int others = 0;
+  for (const MoveRecord& m : shortcut.moves)
+    for (const MotionRecord& x : m.motions) others += x.method == "direct" || x.method == "via-point";
+  EXPECT_GT(others, 0) << "the default tries the straight motion and via points first";
+  for (const MoveRecord& m : planned.moves)
+    for (const MotionRecord& x : m.motions)
+      if (x.planner != "tool-line") EXPECT_EQ(x.method, "planner") << m.index << " " << x.kind;
+}
+
 INSTANTIATE_TEST_SUITE_P(SeedScenes, WrittenMotion,
                          ::testing::Values("seed-3-scattered", "seed-4-one-stack", "seed-5-two-stacks"));
 

@@ -125,6 +125,7 @@ int runSolve(const std::vector<std::string>& args) {
        "largest distance of a blend from the planned path, rad (joint space)")
       ("margin", po::value<double>()->default_value(TaskOptions{}.margin),
        "clearance kept from the obstacles, the table and other blocks outside the straight tool lines, m")
+      ("planner-only", "plan every transfer with the planner (no straight-motion or via-point try first)")
       ("strict-margin", "a move that cannot keep the margin fails (default: it keeps half, then none, and says so)")
       ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
       ("out", po::value<std::string>(), "write DIR/solution.json and DIR/trajectory.csv")
@@ -137,7 +138,8 @@ int runSolve(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "solve",
                      "SCENARIO [--strategy optimal|seed|table] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--timing blend|stop] [--max-deviation R] [--margin M] [--strict-margin] [--sample-period S] "
+                     "[--seed N] [--attempts N] [--planner-only] [--timing blend|stop] [--max-deviation R] [--margin M] "
+                     "[--strict-margin] [--sample-period S] "
                      "[--out DIR] [--html FILE.html] [--quiet]",
                      "Builds the scenario's goal tower: decides the moves, plans every motion, times the trajectory and\n"
                      "re-checks it. Exit 0 solved, 1 not solved (the failing move is reported), 2 bad input.",
@@ -153,6 +155,7 @@ int runSolve(const std::vector<std::string>& args) {
   task.timing = timingFrom(vm);
   task.margin = vm["margin"].as<double>();
   task.strict_margin = vm.count("strict-margin") > 0;
+  task.planner_only = vm.count("planner-only") > 0;
   if (!(std::isfinite(task.margin) && task.margin >= 0.0))
     throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));
   task.limits = loadKinematicLimits(defaultLimitsPath());

@@ -209,9 +209,9 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   PlanOptions plan = context.options->plan;
   plan.seed = deriveSeed(context.options->plan.seed, context.motions_planned++);
   plan.interpolate = false;
-  plan.direct_first = true;
+  plan.direct_first = !context.options->planner_only;
   plan.partial_shortcuts = kTransferPartialShortcuts;
-  plan.via_points = kTransferViaPoints;  // the timing and the re-check work on the waypoints and the timed trajectory
+  plan.via_points = context.options->planner_only ? 0 : kTransferViaPoints;  // the timing and the re-check work on the waypoints and the timed trajectory
   // The planner checks states max_step of motion apart, so between two of them a point comes at most
   // max_step / 2 closer to anything than it is at the nearer one: planned with that padding, the path is free
   // on the unpadded scene everywhere in between (the final re-check's scene, m.checker).

@@ -51,6 +51,9 @@ struct TaskOptions {
   /// and reports the margin it kept (MoveRecord::margin); with `strict_margin` it fails instead.
   double margin = 0.005;
   bool strict_margin = false;  ///< a move that cannot keep `margin` fails instead of keeping less
+  /// Plan every transfer with the planner named, without first trying the straight motion and via points (to
+  /// compare planners on whole tasks, as the seed report did).
+  bool planner_only = false;
   /// Tool height (m) above each grasp and release within which the tool moves straight along the vertical:
   /// corners below it are rounded by no more than kStraightDeviation, so the tool stays on the line.
   double straight_height = 0.05;
