@@ -137,8 +137,11 @@ TEST(PlannerOnly, PlansEveryTransferWithTheNamedPlanner) {
     for (const MotionRecord& x : m.motions) others += x.method == "direct" || x.method == "via-point";
   EXPECT_GT(others, 0) << "the default tries the straight motion and via points first";
   for (const MoveRecord& m : planned.moves)
-    for (const MotionRecord& x : m.motions)
-      if (x.planner != "tool-line") EXPECT_EQ(x.method, "planner") << m.index << " " << x.kind;
+    for (const MotionRecord& x : m.motions) {
+      if (x.planner != "tool-line") {
+        EXPECT_EQ(x.method, "planner") << m.index << " " << x.kind;
+      }
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, WrittenMotion,
