@@ -11,45 +11,21 @@
 #include "puma_blocks/trajectory/arc_curve.h"
 #include "puma_blocks/trajectory/limit_check.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
+#include "trajectory_test_support.h"
 
 namespace puma_blocks {
 namespace {
 
-KinematicLimits pumaLimits() { return loadKinematicLimits(defaultLimitsPath()); }
-
-double norm(const JointVector& a) {
-  double s = 0.0;
-  for (double x : a) s += x * x;
-  return std::sqrt(s);
-}
-
-JointVector sub(const JointVector& a, const JointVector& b) {
-  JointVector d{};
-  for (std::size_t i = 0; i < kDof; ++i) d[i] = a[i] - b[i];
-  return d;
-}
+using test::distanceToPolyline;
+using test::norm;
+using test::pumaLimits;
+using test::sub;
 
 JointVector unit(const JointVector& a) {
   JointVector u = a;
   const double n = norm(a);
   for (double& x : u) x /= n;
   return u;
-}
-
-// Euclidean distance from q to the polyline (nearest point over all its segments).
-double distanceToPolyline(const JointVector& q, const std::vector<JointVector>& polyline) {
-  double best = 1e300;
-  for (std::size_t j = 0; j + 1 < polyline.size(); ++j) {
-    const JointVector d = sub(polyline[j + 1], polyline[j]);
-    const JointVector w = sub(q, polyline[j]);
-    double dd = 0.0, wd = 0.0;
-    for (std::size_t i = 0; i < kDof; ++i) dd += d[i] * d[i], wd += w[i] * d[i];
-    const double t = dd > 0.0 ? std::clamp(wd / dd, 0.0, 1.0) : 0.0;
-    JointVector r{};
-    for (std::size_t i = 0; i < kDof; ++i) r[i] = w[i] - t * d[i];
-    best = std::min(best, norm(r));
-  }
-  return best;
 }
 
 const std::vector<JointVector> kTransfer{

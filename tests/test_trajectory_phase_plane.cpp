@@ -12,27 +12,14 @@
 #include "puma_blocks/trajectory/limit_check.h"
 #include "puma_blocks/trajectory/rest_to_rest_bound.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
+#include "trajectory_test_support.h"
 
 namespace puma_blocks {
 namespace {
 
-KinematicLimits pumaLimits() { return loadKinematicLimits(defaultLimitsPath()); }
-
-double norm(const JointVector& a) {
-  double s = 0.0;
-  for (double x : a) s += x * x;
-  return std::sqrt(s);
-}
-
-// Distance from q to the segment [a, b].
-double distanceToSegment(const JointVector& q, const JointVector& a, const JointVector& b) {
-  double dd = 0.0, wd = 0.0;
-  for (std::size_t i = 0; i < kDof; ++i) dd += (b[i] - a[i]) * (b[i] - a[i]), wd += (q[i] - a[i]) * (b[i] - a[i]);
-  const double t = dd > 0.0 ? std::clamp(wd / dd, 0.0, 1.0) : 0.0;
-  JointVector r{};
-  for (std::size_t i = 0; i < kDof; ++i) r[i] = q[i] - a[i] - t * (b[i] - a[i]);
-  return norm(r);
-}
+using test::distanceToSegment;
+using test::norm;
+using test::pumaLimits;
 
 // A transfer-like polyline: wide corners, a tight one, and short and long segments.
 const std::vector<JointVector> kPath{{0.0, 0.0, 0.0, 0.0, 0.0, 0.0},     {0.8, 0.4, -0.3, 0.2, 0.1, -0.5},

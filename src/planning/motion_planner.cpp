@@ -77,6 +77,23 @@ std::vector<std::uint64_t> attemptSeeds(const PlanOptions& options) {
   return seeds;
 }
 
+// The path as the result: waypoints, their length and, if asked, their interpolation at the checking resolution.
+void setPath(PlanResult& result, std::vector<JointVector> waypoints, const ArmMotionValidator& motion,
+             bool interpolate) {
+  result.waypoints = std::move(waypoints);
+  result.path_length = pathLength(result.waypoints);
+  result.dense.clear();
+  for (std::size_t i = 1; interpolate && i < result.waypoints.size(); ++i)
+    interpolateSegment(motion, result.waypoints[i - 1], result.waypoints[i], result.dense, i == 1);
+}
+
+// The checks a run's setup has counted so far.
+void countChecks(PlanResult& result, const PlanningSetup& setup) {
+  result.validity_checks = setup.validity->checks();
+  result.motion_checks = setup.motion->motionChecks();
+  result.displacement_queries = setup.motion->displacementQueries();
+}
+
 // One planner run (after the endpoint checks): the straight line first if asked, else the planner, then the
 // simplification.
 PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, const JointVector& from,
@@ -101,12 +118,8 @@ PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, cons
       result.status = PlanResult::Status::Exact;
       result.direct = true;
       result.method = PlanResult::Method::Direct;
-      result.waypoints = {from, to};
-      result.path_length = pathLength(result.waypoints);
-      if (options.interpolate) interpolateSegment(*motion, from, to, result.dense, true);
-      result.validity_checks = setup.validity->checks();
-      result.motion_checks = motion->motionChecks();
-      result.displacement_queries = motion->displacementQueries();
+      setPath(result, {from, to}, *motion, options.interpolate);
+      countChecks(result, setup);
       return result;
     }
   }
@@ -121,13 +134,8 @@ PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, cons
     if (path) {
       result.status = PlanResult::Status::Exact;
       result.method = PlanResult::Method::ViaPoint;
-      result.waypoints = std::move(*path);
-      result.path_length = pathLength(result.waypoints);
-      for (std::size_t i = 1; options.interpolate && i < result.waypoints.size(); ++i)
-        interpolateSegment(*motion, result.waypoints[i - 1], result.waypoints[i], result.dense, i == 1);
-      result.validity_checks = setup.validity->checks();
-      result.motion_checks = motion->motionChecks();
-      result.displacement_queries = motion->displacementQueries();
+      setPath(result, std::move(*path), *motion, options.interpolate);
+      countChecks(result, setup);
       return result;
     }
   }
@@ -141,8 +149,7 @@ PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, cons
   if (cancelRequested()) {
     result.status = PlanResult::Status::Failed;
     result.message = "interrupted";
-    result.validity_checks = setup.validity->checks();
-    result.motion_checks = motion->motionChecks();
+    countChecks(result, setup);
     return result;
   }
 
@@ -168,14 +175,11 @@ PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, cons
       shorten(*simplifier, path);
       result.simplify_time = secondsSince(t1);
     }
-    fillStates(path, result.waypoints);
-    result.path_length = pathLength(result.waypoints);
-    for (std::size_t i = 1; options.interpolate && i < result.waypoints.size(); ++i)
-      interpolateSegment(*motion, result.waypoints[i - 1], result.waypoints[i], result.dense, i == 1);
+    std::vector<JointVector> waypoints;
+    fillStates(path, waypoints);
+    setPath(result, std::move(waypoints), *motion, options.interpolate);
   }
-  result.validity_checks = setup.validity->checks();
-  result.motion_checks = motion->motionChecks();
-  result.displacement_queries = motion->displacementQueries();
+  countChecks(result, setup);
   return result;
 }
 
@@ -198,13 +202,8 @@ void partiallyShortcut(const PlanningSetup& setup, const PlanOptions& options, P
     }
     shorten(*setup.simple->getPathSimplifier(), path);
     fillStates(path, waypoints);
-    if (pathLength(waypoints) < result.path_length) {
-      result.waypoints = std::move(waypoints);
-      result.path_length = pathLength(result.waypoints);
-      result.dense.clear();
-      for (std::size_t i = 1; options.interpolate && i < result.waypoints.size(); ++i)
-        interpolateSegment(*setup.motion, result.waypoints[i - 1], result.waypoints[i], result.dense, i == 1);
-    }
+    if (pathLength(waypoints) < result.path_length)
+      setPath(result, std::move(waypoints), *setup.motion, options.interpolate);
   }
   result.simplify_time += secondsSince(t0);
   result.validity_checks += setup.validity->checks() - checks;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "puma_blocks/common/joint_distance.h"
 #include "puma_blocks/planning/joint_space.h"
 #include "puma_blocks/planning/motion_planner.h"
 
@@ -11,12 +12,6 @@ namespace ob = ompl::base;
 
 namespace puma_blocks {
 namespace {
-
-double distance(const JointVector& a, const JointVector& b) {
-  double s = 0.0;
-  for (std::size_t j = 0; j < kDof; ++j) s += (a[j] - b[j]) * (a[j] - b[j]);
-  return std::sqrt(s);
-}
 
 JointVector lerp(const JointVector& a, const JointVector& b, double t) {
   JointVector q{};
@@ -27,7 +22,7 @@ JointVector lerp(const JointVector& a, const JointVector& b, double t) {
 std::vector<JointVector> subdivided(const std::vector<JointVector>& path, double max_segment) {
   std::vector<JointVector> out{path.front()};
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const auto n = static_cast<int>(std::max(1.0, std::ceil(distance(path[i - 1], path[i]) / max_segment)));
+    const auto n = static_cast<int>(std::max(1.0, std::ceil(jointDistance(path[i - 1], path[i]) / max_segment)));
     for (int k = 1; k <= n; ++k) out.push_back(k == n ? path[i] : lerp(path[i - 1], path[i], static_cast<double>(k) / n));
   }
   return out;
@@ -36,7 +31,7 @@ std::vector<JointVector> subdivided(const std::vector<JointVector>& path, double
 // Cumulative arc length at each vertex.
 std::vector<double> arcLengths(const std::vector<JointVector>& path) {
   std::vector<double> s{0.0};
-  for (std::size_t i = 1; i < path.size(); ++i) s.push_back(s.back() + distance(path[i - 1], path[i]));
+  for (std::size_t i = 1; i < path.size(); ++i) s.push_back(s.back() + jointDistance(path[i - 1], path[i]));
   return s;
 }
 
@@ -96,9 +91,9 @@ int partialShortcut(const ob::SpaceInformation& si, std::vector<JointVector>& pa
       stretch.push_back(q);
     }
     stretch.push_back(qb);
-    double before = distance(qa, path[ea + 1]) + distance(path[eb], qb), after = 0.0;
-    for (std::size_t v = ea + 1; v < eb; ++v) before += distance(path[v], path[v + 1]);
-    for (std::size_t k = 1; k < stretch.size(); ++k) after += distance(stretch[k - 1], stretch[k]);
+    double before = jointDistance(qa, path[ea + 1]) + jointDistance(path[eb], qb), after = 0.0;
+    for (std::size_t v = ea + 1; v < eb; ++v) before += jointDistance(path[v], path[v + 1]);
+    for (std::size_t k = 1; k < stretch.size(); ++k) after += jointDistance(stretch[k - 1], stretch[k]);
     if (!(after < before - 1e-9)) continue;
     bool valid = true;
     for (std::size_t k = 1; valid && k < stretch.size(); ++k) valid = edges.valid(stretch[k - 1], stretch[k]);

@@ -7,18 +7,13 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "puma_blocks/common/joint_distance.h"
 #include "puma_blocks/planning/joint_space.h"
 
 namespace ob = ompl::base;
 
 namespace puma_blocks {
 namespace {
-
-double distance(const JointVector& a, const JointVector& b) {
-  double s = 0.0;
-  for (std::size_t j = 0; j < kDof; ++j) s += (a[j] - b[j]) * (a[j] - b[j]);
-  return std::sqrt(s);
-}
 
 struct Candidate {
   double length = 0.0;
@@ -65,10 +60,10 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
       }
       JointVector previous = from;
       for (const JointVector& v : c.vias) {
-        c.length += distance(previous, v);
+        c.length += jointDistance(previous, v);
         previous = v;
       }
-      c.length += distance(previous, to);
+      c.length += jointDistance(previous, to);
       candidates.push_back(std::move(c));
     }
     std::stable_sort(candidates.begin(), candidates.end(),
@@ -91,7 +86,7 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
       if (c.vias.size() == 2) {
         order = {1, 0, 2};
       } else {
-        const bool first_longer = distance(from, c.vias[0]) > distance(c.vias[0], to);
+        const bool first_longer = jointDistance(from, c.vias[0]) > jointDistance(c.vias[0], to);
         order = first_longer ? std::vector<std::size_t>{0, 1} : std::vector<std::size_t>{1, 0};
       }
       for (std::size_t k : order)

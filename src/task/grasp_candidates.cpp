@@ -18,11 +18,6 @@ std::optional<ToolLine> approachLine(const RobotModel& model, const TopDownGrasp
   return ToolLine::make(model, grasp.above, grasp.contact, grasp.branch, grasp.q_above);
 }
 
-double jointDistance(const JointVector& a, const JointVector& b) {
-  double s = 0.0;
-  for (std::size_t j = 0; j < kDof; ++j) s += (a[j] - b[j]) * (a[j] - b[j]);
-  return std::sqrt(s);
-}
 
 std::vector<TopDownGrasp> topDownGrasps(const RobotModel& model, const Pose& base_pose,
                                         const Eigen::Vector3d& block_centre, double approach_height, int yaw_count,

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "puma_blocks/common/joint_distance.h"
 #include "puma_blocks/model/inverse_kinematics.h"
 #include "puma_blocks/model/robot_model.h"
 #include "puma_blocks/task/tool_line.h"
@@ -37,8 +38,5 @@ Pose topDownToolPose(const Eigen::Vector3d& point, double yaw);
 std::vector<TopDownGrasp> topDownGrasps(const RobotModel& model, const Pose& base_pose,
                                         const Eigen::Vector3d& block_centre, double approach_height, int yaw_count,
                                         const JointVector& reference);
-
-/// \brief Joint-space distance used to prefer grasps near the arm's current configuration (Euclidean, rad).
-double jointDistance(const JointVector& a, const JointVector& b);
 
 }  // namespace puma_blocks
