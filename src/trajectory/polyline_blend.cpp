@@ -36,18 +36,18 @@ BlendedPolyline blendPolyline(const std::vector<JointVector>& waypoints, const s
     out.full_lines.push_back(std::make_shared<LineCurve>(waypoints[j], waypoints[j + 1]));
 
   // The blend length each corner wants, then each segment shared between its two corners.
-  std::vector<double> blend(n + 1, 0.0), angle(n + 1, 0.0);
+  std::vector<double> blend(n + 1, 0.0);
   for (std::size_t k = 1; k < n; ++k) {
     const LineCurve& in = *out.full_lines[k - 1];
     const LineCurve& next = *out.full_lines[k];
     const double cosine = toEigen(in.direction()).dot(toEigen(next.direction()));
-    angle[k] = std::acos(std::clamp(cosine, -1.0, 1.0));
-    if (angle[k] < kStraightAngle) continue;
-    if (angle[k] > kPi - kReversalMargin || !(deviation[k] > 0.0)) {
+    const double angle = std::acos(std::clamp(cosine, -1.0, 1.0));
+    if (angle < kStraightAngle) continue;
+    if (angle > kPi - kReversalMargin || !(deviation[k] > 0.0)) {
       out.stops[k] = true;
       continue;
     }
-    blend[k] = std::min({in.length(), next.length(), blendLengthForDeviation(angle[k], deviation[k])});
+    blend[k] = std::min({in.length(), next.length(), blendLengthForDeviation(angle, deviation[k])});
   }
   std::vector<double> share(n, 1.0);
   for (std::size_t j = 0; j < n; ++j) {

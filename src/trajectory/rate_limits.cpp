@@ -46,10 +46,6 @@ RateLimits lineRateLimits(const DerivativeBounds& b, const JointVector& v, const
   return r;
 }
 
-double cruiseRateLimit(const DerivativeBounds& b, const JointVector& v, const JointVector& a) {
-  return std::sqrt(squaredRateCap(b, v, a));
-}
-
 std::vector<double> restToRestNodeRates(const std::vector<DerivativeBounds>& intervals, double interval,
                                         const DerivativeBounds& fallback, const JointVector& v,
                                         const JointVector& a) {

@@ -26,10 +26,6 @@ bool moves(const DerivativeBounds& bounds);
 /// accel = min a_i / first_i. rate = 0 if no joint moves.
 RateLimits lineRateLimits(const DerivativeBounds& bounds, const JointVector& v, const JointVector& a);
 
-/// \brief Largest constant sigma_dot (sigma_ddot = 0) within the limits: min over joints of v_i / first_i
-/// and sqrt(a_i / second_i). Infinite if nothing constrains it.
-double cruiseRateLimit(const DerivativeBounds& bounds, const JointVector& v, const JointVector& a);
-
 /// \brief Rest-to-rest rates at the n + 1 nodes of n equal intervals of length `interval`, each interval with
 /// its own bounds, with constant sigma_ddot inside each interval (see MotionProfile::fromNodeRates).
 ///
