@@ -37,7 +37,8 @@ struct MovingShape {
   int link = -1;   // link it belongs to (self-collision matrix, rigid bodies)
   int frame = -1;  // link whose frame carries it: `link` or, across fixed joints, the link a joint moves
   Primitive primitive;
-  Primitive padded;                // inflated by the padding: the form it takes as the second shape of a self pair
+  Primitive padded;                // inflated by the padding: holds it rounded (the narrow phase's form of it as
+                                   // the second shape of a self pair); the distance bounds use it
   Pose origin = Pose::Identity();  // in the frame of link `frame`
   bool origin_turned = false;      // origin's rotation is not the identity
   double radius = 0.0;             // bounding radius about its centre
@@ -77,11 +78,11 @@ struct WorldShape {
   ObjectId id;
   std::string name;
   Primitive primitive;              // as the scene has it (distances)
-  Primitive padded;                 // inflated by the padding: what the narrow phase tests
+  Primitive padded;                 // inflated by the padding: holds what the narrow phase tests; for the bounds
   double padding = 0.0;             // its own (CollisionOptions::object_padding, else padding)
   Pose pose = Pose::Identity();
   Pose to_local = Pose::Identity();  // pose.inverse()
-  PlacedPrimitive placed{};         // `padded` at `pose`
+  PlacedPrimitive placed{};         // `primitive` at `pose`, rounded by `padding`: what the narrow phase tests
 
   // Distance from a point (base frame) to the padded shape; 0 inside.
   double paddedDistance(const Eigen::Vector3d& point) const { return primitiveDistance(padded, to_local * point); }
@@ -237,30 +238,31 @@ struct CollisionChecker::Impl {
   }
 
   // The shape's placement from its frame's rotation and its centre (prepare() has it), no pose product.
-  void place(const Scratch& s, std::size_t i, const Primitive& primitive, PlacedPrimitive& out) const {
+  void place(const Scratch& s, std::size_t i, PlacedPrimitive& out, double rounding = 0.0) const {
     const MovingShape& m = moving[i];
     const auto& rotation = s.frames[static_cast<std::size_t>(m.frame)].linear();
     if (m.origin_turned)
-      collision_detail::place(primitive, rotation * m.origin.linear(), s.centre[i], out);
+      collision_detail::place(m.primitive, rotation * m.origin.linear(), s.centre[i], out, rounding);
     else
-      collision_detail::place(primitive, rotation, s.centre[i], out);
+      collision_detail::place(m.primitive, rotation, s.centre[i], out, rounding);
   }
 
   const PlacedPrimitive& placed(Scratch& s, std::size_t i) const {
     const std::uint64_t bit = std::uint64_t{1} << i;
     if (!(s.is_placed & bit)) {
-      place(s, i, moving[i].primitive, s.placed[i]);
+      place(s, i, s.placed[i]);
       s.is_placed |= bit;
     }
     return s.placed[i];
   }
 
-  // The shape as the second of a self pair tests it: inflated by the padding.
+  // The shape as the second of a self pair tests it: rounded by the padding (exact; `padded`, its inflated
+  // box or cylinder, a superset, serves the distance bounds).
   const PlacedPrimitive& placedPadded(Scratch& s, std::size_t i) const {
     if (self_padding == 0.0) return placed(s, i);
     const std::uint64_t bit = std::uint64_t{1} << i;
     if (!(s.is_placed_padded & bit)) {
-      place(s, i, moving[i].padded, s.placed_padded[i]);
+      place(s, i, s.placed_padded[i], self_padding);
       s.is_placed_padded |= bit;
     }
     return s.placed_padded[i];
@@ -373,7 +375,7 @@ void CollisionChecker::Impl::addWorldShapes() {
     w.padded = collision_detail::inflated(primitive, w.padding);
     w.pose = to_base * world_pose;
     w.to_local = w.pose.inverse();
-    collision_detail::place(w.padded, w.pose, w.placed);
+    collision_detail::place(w.primitive, w.pose, w.placed, w.padding);  // exact: rounded by the padding
     fixed_world.push_back(w);
     // The box around the padded object's own bounding box, turned into the base frame.
     world_bounds.push_back({w.pose.translation(), w.pose.linear().cwiseAbs() * halfExtent(w.padded)});

@@ -3,7 +3,9 @@
 #include "primitive_collision.h"
 
 #include <cmath>
+#include <cstddef>
 #include <new>
+#include <type_traits>
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -25,6 +27,8 @@ static_assert(sizeof(ccd_box_t) <= PlacedPrimitive::kStorage, "PlacedPrimitive::
 static_assert(sizeof(ccd_cyl_t) <= PlacedPrimitive::kStorage, "PlacedPrimitive::kStorage too small for ccd_cyl_t");
 static_assert(sizeof(ccd_sphere_t) <= PlacedPrimitive::kStorage,
               "PlacedPrimitive::kStorage too small for ccd_sphere_t");
+static_assert(std::is_standard_layout_v<PlacedPrimitive> && offsetof(PlacedPrimitive, storage) == 0,
+              "the rounded support functions read PlacedPrimitive::rounding from the libccd object's address");
 static_assert(alignof(ccd_box_t) <= alignof(double) && alignof(ccd_cyl_t) <= alignof(double),
               "libccd objects need more than double alignment");
 
@@ -42,6 +46,29 @@ fcl::detail::GJKSupportFunction supportOf(Geometry::Type type) {
     case Geometry::Type::Box: return Init<fcl::Boxd>::getSupportFunction();
     case Geometry::Type::Cylinder: return Init<fcl::Cylinderd>::getSupportFunction();
     case Geometry::Type::Sphere: return Init<fcl::Sphered>::getSupportFunction();
+  }
+  return nullptr;
+}
+
+// The support point of a rounded primitive: the primitive's own, moved `rounding` along the direction (the
+// support of a Minkowski sum is the sum of the supports; a ball's is its radius along the direction).
+template <Geometry::Type T>
+void roundedSupport(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* v) {
+  static const fcl::detail::GJKSupportFunction base = supportOf(T);
+  base(obj, dir, v);
+  // obj is the storage, the first member of its standard-layout PlacedPrimitive.
+  const double rounding = static_cast<const PlacedPrimitive*>(obj)->rounding;
+  const double n = std::sqrt(dir->v[0] * dir->v[0] + dir->v[1] * dir->v[1] + dir->v[2] * dir->v[2]);
+  if (n <= 0.0) return;
+  for (int k = 0; k < 3; ++k) v->v[k] += rounding * dir->v[k] / n;
+}
+
+fcl::detail::GJKSupportFunction supportOf(const PlacedPrimitive& p) {
+  if (p.rounding <= 0.0) return supportOf(p.type);
+  switch (p.type) {
+    case Geometry::Type::Box: return &roundedSupport<Geometry::Type::Box>;
+    case Geometry::Type::Cylinder: return &roundedSupport<Geometry::Type::Cylinder>;
+    case Geometry::Type::Sphere: return &roundedSupport<Geometry::Type::Sphere>;
   }
   return nullptr;
 }
@@ -138,12 +165,14 @@ Primitive inflated(const Primitive& p, double margin) {
   return out;
 }
 
-void place(const Primitive& p, const Pose& pose, PlacedPrimitive& out) {
-  place(p, pose.linear(), pose.translation(), out);
+void place(const Primitive& p, const Pose& pose, PlacedPrimitive& out, double rounding) {
+  place(p, pose.linear(), pose.translation(), out, rounding);
 }
 
-void place(const Primitive& p, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& centre, PlacedPrimitive& out) {
+void place(const Primitive& p, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& centre, PlacedPrimitive& out,
+           double rounding) {
   out.type = p.type;
+  out.rounding = rounding;
   // What GJKInitializer<...>::createGJKObject does (the pose as shapeToGJK sets it, then the half sizes as
   // boxToGJK / cylToGJK / sphereToGJK set them), into our storage instead of `new`.
   fcl::detail::ccd_obj_t* o = nullptr;
@@ -176,7 +205,7 @@ bool intersect(const PlacedPrimitive& a, const PlacedPrimitive& b) {
   // GJKCollide takes non-const object pointers but only reads them.
   void* oa = const_cast<unsigned char*>(a.storage);
   void* ob = const_cast<unsigned char*>(b.storage);
-  return fcl::detail::GJKCollide<double>(oa, supportOf(a.type), centerOf(a.type), ob, supportOf(b.type),
+  return fcl::detail::GJKCollide<double>(oa, supportOf(a), centerOf(a.type), ob, supportOf(b),
                                          centerOf(b.type), solver.max_collision_iterations,
                                          solver.collision_tolerance, nullptr, nullptr, nullptr);
 }

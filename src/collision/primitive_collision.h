@@ -31,21 +31,27 @@ double boundingRadius(const Primitive& primitive);
 /// The primitive grown by `margin` on every side (a superset of all points within `margin` of it).
 Primitive inflated(const Primitive& primitive, double margin);
 
-/// A primitive placed in a frame, in the form FCL's libccd test reads (pose as quaternion + translation).
+/// A primitive placed in a frame, in the form FCL's libccd test reads (pose as quaternion + translation),
+/// optionally rounded: grown by `rounding` metres the exact way, as the set of points within that distance of it
+/// (its Minkowski sum with a ball: a box's edges and corners become cylinders and spheres). A padding tested
+/// this way is exact, where inflated() over-covers a box's corners by up to (sqrt(3) - 1) times the padding.
 /// Plain storage: fill it with place(); copyable, lives on the stack.
 struct PlacedPrimitive {
-  /// Bytes of the libccd object (ccd_box_t, ccd_cyl_t or ccd_sphere_t: at most 14 doubles).
+  /// Bytes of the libccd object (ccd_box_t, ccd_cyl_t or ccd_sphere_t: at most 14 doubles). The first member:
+  /// the support functions find `rounding` from the object's address.
   static constexpr std::size_t kStorage = 14 * sizeof(double);
   alignas(double) unsigned char storage[kStorage];
   Geometry::Type type;
+  double rounding = 0.0;
 };
 
-/// Places `primitive` at `pose`. Allocation-free.
-void place(const Primitive& primitive, const Pose& pose, PlacedPrimitive& out);
+/// Places `primitive` at `pose`, rounded by `rounding` (>= 0). Allocation-free.
+void place(const Primitive& primitive, const Pose& pose, PlacedPrimitive& out, double rounding = 0.0);
 
-/// Places `primitive` with its centre at `centre`, turned by `rotation` (a rotation matrix). Allocation-free.
+/// Places `primitive` with its centre at `centre`, turned by `rotation` (a rotation matrix), rounded by
+/// `rounding` (>= 0). Allocation-free.
 void place(const Primitive& primitive, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& centre,
-           PlacedPrimitive& out);
+           PlacedPrimitive& out, double rounding = 0.0);
 
 /// True when the two placed primitives intersect (FCL libccd MPR, FCL's default tolerance and iterations).
 /// Allocation-free; thread safe.
