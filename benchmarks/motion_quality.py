@@ -9,6 +9,11 @@ bang-bang move under the limits of config/puma560_limits.yaml (T_j(d) = 2 sqrt(d
 d / v_j + v_j / a_j). It is computed here from the written trajectory (rests found from the events), so the same
 script measures a binary that does not report it.
 
+The zoned bound (zoned_s, read from solution.json where the binary reports it): every grasp and release is reached
+and left along its 5 cm straight tool line, which the rest-to-rest bound leaves out. Each line takes at least the
+time its slowest joint needs from rest, and joint 1, which the vertical lines hold still, makes its whole move
+between them, rest to rest (zonedRestToRestBound in src/trajectory/rest_to_rest_bound.cpp).
+
 Generated scenes (--generated N, half with the seed's wall and shelf, half without obstacles; seeded by --seed):
 1 to 3 columns of 1 to 3 blocks on the blocks' side of the wall (x 0.08..0.40, y 0.56..0.76, columns at least
 9 cm apart), every block in a tower at (-0.25, 0.62) in a random order.
@@ -100,7 +105,7 @@ def measure(binary, scene, extra, runs, out_dir):
     if not points:  # failed before any motion
         nan = float("nan")
         return {"scene": os.path.basename(scene).replace(".yaml", ""), "solved": False, "moves": len(j["moves"]),
-                "duration_s": 0.0, "bound_s": nan, "ratio": nan, "joint_rad": nan, "tool_m": nan,
+                "duration_s": 0.0, "bound_s": nan, "ratio": nan, "zoned_s": nan, "zoned_ratio": nan, "joint_rad": nan, "tool_m": nan,
                 "clearance_mm": nan, "solve_ms": 1e3 * statistics.median(walls),
                 "failure": j.get("failure", {}).get("reason", "")}
     times = [p["t"] for p in points]
@@ -114,9 +119,11 @@ def measure(binary, scene, extra, runs, out_dir):
     joint = sum(math.dist(points[k - 1]["q"], points[k]["q"]) for k in range(1, len(points)))
     tool = sum(m.get("tool_length_m", float("nan")) for mv in j["moves"] for m in mv["motions"])
     duration = j["trajectory"]["duration_s"]
+    zoned = j["trajectory"].get("zone_bound_s", float("nan"))
     return {"scene": os.path.basename(scene).replace(".yaml", ""), "solved": j["status"] == "solved",
             "moves": len(j["moves"]), "duration_s": duration, "bound_s": bound,
-            "ratio": duration / bound if bound > 0 else float("nan"), "joint_rad": joint, "tool_m": tool,
+            "ratio": duration / bound if bound > 0 else float("nan"), "zoned_s": zoned,
+            "zoned_ratio": duration / zoned if zoned > 0 else float("nan"), "joint_rad": joint, "tool_m": tool,
             "clearance_mm": 1e3 * j.get("min_clearance_m", float("nan")),
             "solve_ms": 1e3 * statistics.median(walls), "failure": j.get("failure", {}).get("reason", "")}
 
@@ -146,15 +153,15 @@ def main():
             rows.append(row)
             print("  %s" % row["scene"], file=sys.stderr)
 
-    columns = ["scene", "obstacles", "solved", "moves", "duration_s", "bound_s", "ratio", "joint_rad", "tool_m",
-               "clearance_mm", "solve_ms"]
+    columns = ["scene", "obstacles", "solved", "moves", "duration_s", "bound_s", "ratio", "zoned_s", "zoned_ratio",
+               "joint_rad", "tool_m", "clearance_mm", "solve_ms"]
     print("| " + " | ".join(columns) + " |")
     print("|" + "---|" * len(columns))
     for r in rows:
         cells = []
         for c in columns:
             v = r[c]
-            cells.append(("%.2f" % v if c in ("ratio",) else "%.1f" % v) if isinstance(v, float) else
+            cells.append(("%.2f" % v if c in ("ratio", "zoned_ratio") else "%.1f" % v) if isinstance(v, float) else
                          ("yes" if v is True else "no" if v is False else str(v)))
         print("| " + " | ".join(cells) + " |")
     for r in rows:
@@ -162,10 +169,11 @@ def main():
             print("\n%s failed: %s" % (r["scene"], r["failure"]))
     for label, keep in (("with obstacles", True), ("without obstacles", False)):
         ratios = [r["ratio"] for r in rows if r["obstacles"] == keep and r["solved"]]
+        zoned = [r["zoned_ratio"] for r in rows if r["obstacles"] == keep and r["solved"]]
         if ratios:
-            print("\n%s: %d solved of %d, ratio median %.2f, max %.2f" % (
+            print("\n%s: %d solved of %d, ratio median %.2f, max %.2f; to the zoned bound median %.2f, max %.2f" % (
                 label, len(ratios), sum(1 for r in rows if r["obstacles"] == keep), statistics.median(ratios),
-                max(ratios)))
+                max(ratios), statistics.median(zoned), max(zoned)))
     if args.csv:
         with open(args.csv, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=columns)

@@ -82,7 +82,7 @@ TEST_P(WrittenMotion, ToolLinesAreStraightAndTheArmRestsAtEveryGraspAndRelease) 
   }
 }
 
-TEST_P(WrittenMotion, KeepsTheMarginAndIsNoFasterThanTheRestToRestBound) {
+TEST_P(WrittenMotion, KeepsTheMarginAndIsNoFasterThanEitherLowerBound) {
   Fixture f = load(GetParam());
   const nlohmann::json j = solveAndRead(f, GetParam());
   EXPECT_GE(j.at("min_clearance_m").get<double>(), f.options.margin - 0.5 * f.options.check_step);
@@ -91,13 +91,21 @@ TEST_P(WrittenMotion, KeepsTheMarginAndIsNoFasterThanTheRestToRestBound) {
   EXPECT_GT(bound, 0.0);
   EXPECT_GE(duration, bound);
   EXPECT_NEAR(trajectory.at("ratio").get<double>(), duration / bound, 1e-12);
-  // The moves and the return home split the motion and the bound between them.
+  // The zoned bound is sharper (joint 1 stands still on the vertical tool lines) and still a bound.
+  const double zoned = trajectory.at("zone_bound_s").get<double>();
+  EXPECT_GT(zoned, bound);
+  EXPECT_GE(duration, zoned);
+  EXPECT_NEAR(trajectory.at("zone_ratio").get<double>(), duration / zoned, 1e-12);
+  // The moves and the return home split the motion and the bounds between them.
   double moves = trajectory.at("home").at("duration_s").get<double>();
   double bounds = trajectory.at("home").at("lower_bound_s").get<double>();
+  double zoned_bounds = trajectory.at("home").at("zone_bound_s").get<double>();
   for (const nlohmann::json& move : j.at("moves")) {
     moves += move.at("duration_s").get<double>();
     bounds += move.at("lower_bound_s").get<double>();
-    EXPECT_GE(move.at("duration_s").get<double>(), move.at("lower_bound_s").get<double>());
+    zoned_bounds += move.at("zone_bound_s").get<double>();
+    EXPECT_GE(move.at("duration_s").get<double>(), move.at("zone_bound_s").get<double>());
+    EXPECT_GE(move.at("zone_bound_s").get<double>(), move.at("lower_bound_s").get<double>());
     for (const nlohmann::json& motion : move.at("motions")) {
       EXPECT_GE(motion.at("joint_length_rad").get<double>(), 0.0);
       EXPECT_GE(motion.at("tool_length_m").get<double>(), 0.0);
@@ -105,6 +113,7 @@ TEST_P(WrittenMotion, KeepsTheMarginAndIsNoFasterThanTheRestToRestBound) {
   }
   EXPECT_NEAR(moves, duration, 1e-9);
   EXPECT_NEAR(bounds, bound, 1e-9);
+  EXPECT_NEAR(zoned_bounds, zoned, 1e-9);
 }
 
 TEST(StopTiming, KeepsTheRestToRestTimingForComparisonAndIsSlower) {

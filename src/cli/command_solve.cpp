@@ -26,7 +26,7 @@ double ratio(double duration, double bound) { return bound > 0.0 ? duration / bo
 
 void printMoves(const TaskResult& r, const TaskOptions& o) {
   std::printf("\n  #  block     from                    to                      onto      plan ms  joint rad  tool m"
-              "  motion s  bound s  ratio  clear mm\n");
+              "  motion s  bound s  ratio  zoned s  ratio  clear mm\n");
   for (const MoveRecord& m : r.moves) {
     double joint = 0.0, tool = 0.0, clearance = std::numeric_limits<double>::infinity();
     for (const MotionRecord& x : m.motions) {
@@ -34,17 +34,19 @@ void printMoves(const TaskResult& r, const TaskOptions& o) {
       tool += x.tool_length;
       if (x.planner != "tool-line") clearance = std::min(clearance, x.min_clearance);
     }
-    std::printf("%3d  %-8s  (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %-8s %7.2f %10.3f %7.3f %9.2f %8.2f %6.2f %9.1f\n",
+    std::printf("%3d  %-8s  (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %-8s %7.2f %10.3f %7.3f %9.2f %8.2f %6.2f %8.2f %6.2f %9.1f\n",
                 m.index + 1, m.block.c_str(), m.from.x(), m.from.y(), m.from.z(), m.to.x(), m.to.y(), m.to.z(),
                 m.onto.c_str(), m.planning_time_s * 1e3, joint, tool, m.duration_s, m.bound_s,
-                ratio(m.duration_s, m.bound_s), std::isfinite(clearance) ? clearance * 1e3 : 0.0);
+                ratio(m.duration_s, m.bound_s), m.zone_bound_s, ratio(m.duration_s, m.zone_bound_s),
+                std::isfinite(clearance) ? clearance * 1e3 : 0.0);
   }
   for (const MoveRecord& m : r.moves)
     if (m.margin < o.margin)
       std::printf("move %d kept a %.1f mm margin: its grasp or placement leaves no room for %.1f mm\n", m.index + 1,
                   m.margin * 1e3, o.margin * 1e3);
   if (r.home_duration_s > 0.0)
-    std::printf("     home%91.2f %8.2f %6.2f\n", r.home_duration_s, r.home_bound_s, ratio(r.home_duration_s, r.home_bound_s));
+    std::printf("     home%91.2f %8.2f %6.2f %8.2f %6.2f\n", r.home_duration_s, r.home_bound_s,
+                ratio(r.home_duration_s, r.home_bound_s), r.home_zone_bound_s, ratio(r.home_duration_s, r.home_zone_bound_s));
 }
 
 void printSummary(const TaskResult& r, const TaskOptions& o) {
@@ -56,6 +58,8 @@ void printSummary(const TaskResult& r, const TaskOptions& o) {
               "(margin %.1f mm)\n",
               r.duration_s, r.bound_s, ratio(r.duration_s, r.bound_s), o.timing.blend ? "blended" : "stop",
               r.min_clearance * 1e3, o.margin * 1e3);
+  std::printf("lower bound with the straight zones at the grasps and releases %.2f s (%.2fx)\n", r.zone_bound_s,
+              ratio(r.duration_s, r.zone_bound_s));
   std::printf("planning time %.1f ms (grasps %.1f ms)\n", r.timing.planning_s * 1e3, r.timing.grasps_s * 1e3);
   std::printf("wall time %.1f ms: strategy %.2f, grasps %.1f (scenes %.1f, IK %.1f, straight segments %.1f), "
               "planning %.1f, timing %.1f, re-check %.1f (%llu bounds, %llu states, %d blends reduced)\n",

@@ -37,7 +37,10 @@ Json movesJson(const TaskResult& r) {
                      {"onto", m.onto}, {"t_start", m.t_start}, {"t_end", m.t_end},
                      {"planning_time_s", m.planning_time_s}, {"path_length", m.path_length},
                      {"duration_s", m.duration_s}, {"lower_bound_s", m.bound_s}, {"margin_m", m.margin},
-                     {"ratio", m.bound_s > 0.0 ? m.duration_s / m.bound_s : 0.0}, {"motions", motions}});
+                     {"ratio", m.bound_s > 0.0 ? m.duration_s / m.bound_s : 0.0},
+                     {"zone_bound_s", m.zone_bound_s},
+                     {"zone_ratio", m.zone_bound_s > 0.0 ? m.duration_s / m.zone_bound_s : 0.0},
+                     {"motions", motions}});
   }
   return moves;
 }
@@ -50,7 +53,13 @@ Json trajectoryJson(const RobotModel& robot, const TaskResult& r) {
           {"duration_s", r.trajectory.duration()},
           {"lower_bound_s", r.bound_s},
           {"ratio", r.bound_s > 0.0 ? r.duration_s / r.bound_s : 0.0},
-          {"home", {{"duration_s", r.home_duration_s}, {"lower_bound_s", r.home_bound_s}, {"margin_m", r.home_margin}}},
+          {"zone_bound_s", r.zone_bound_s},
+          {"zone_ratio", r.zone_bound_s > 0.0 ? r.duration_s / r.zone_bound_s : 0.0},
+          {"home",
+           {{"duration_s", r.home_duration_s},
+            {"lower_bound_s", r.home_bound_s},
+            {"zone_bound_s", r.home_zone_bound_s},
+            {"margin_m", r.home_margin}}},
           {"points", Json::array()}};
 }
 

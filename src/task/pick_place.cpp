@@ -33,6 +33,9 @@ constexpr double kStraightDeviation = 2e-4;
 /// Spacing (m of tool travel) of the inverse-kinematics samples of a tool line within the straight zone.
 constexpr double kStraightChord = 0.01;
 
+/// Spacing (m of tool travel) of the samples of the straight zone that the zoned lower bound reads.
+constexpr double kZoneSample = 0.005;
+
 std::shared_ptr<const CollisionChecker> makeChecker(const TaskContext& c, const WorldState& world,
                                                     double padding = 0.0, const std::vector<int>& near_blocks = {},
                                                     double near_padding = 0.0, double self_padding = 0.0) {
@@ -122,6 +125,13 @@ PlannedMotion toolMotion(const std::shared_ptr<const RobotModel>& robot, const T
     m.segments.push_back(lineSegment(robot, line, kind, move));
   m.checker = std::move(checker);
   m.waypoints = {line.qFrom(), line.qTo()};
+  const double length = line.length(), zone = std::min(options.straight_height, length);
+  const int samples = std::max(1, static_cast<int>(std::ceil(zone / kZoneSample - 1e-9)));
+  for (int k = 0; k <= samples; ++k) {
+    const double h = zone * k / samples;  // above the grasp
+    m.zone.push_back(line.at(grasp_at_end ? 1.0 - h / length : h / length));
+  }
+  m.zone.front() = grasp_at_end ? line.qTo() : line.qFrom();
   return m;
 }
 

@@ -482,32 +482,43 @@ void TaskRun::measureMotions() {
 
 void TaskRun::measureDurations() {
   // The rests the task imposes: the start, each grasp (end of a descend), each release (end of a lower), the end.
+  // Each grasp and release is reached and left along its straight zone, which the zoned bound accounts for.
   const Trajectory& trajectory = result_.trajectory;
+  const KinematicLimits& limits = options_.limits;
   double t_rest = 0.0;
-  JointVector q_rest = trajectory.points.front().q;
+  std::vector<JointVector> leave{trajectory.points.front().q};  // from the last rest outward
+  std::vector<JointVector> grasp_arrive, grasp_leave;
   result_.duration_s = trajectory.duration();
-  result_.bound_s = 0.0;
-  JointVector q_grasp{};
+  result_.bound_s = result_.zone_bound_s = 0.0;
   for (std::size_t i = 0; i < motions_.size(); ++i) {
     const PlannedMotion& m = motions_[i];
     const std::string& kind = m.record.kind;
-    if (kind == "descend") q_grasp = m.waypoints.back();
+    if (kind == "descend") grasp_arrive = m.zone;
+    if (kind == "lift") grasp_leave = m.zone;
     if (kind != "lower") continue;
-    const JointVector& q_release = m.waypoints.back();
-    const double bound = restToRestBound(q_rest, q_grasp, options_.limits) +
-                         restToRestBound(q_grasp, q_release, options_.limits);
+    const std::vector<JointVector>& release_arrive = m.zone;
+    const double bound = restToRestBound(leave.front(), grasp_arrive.front(), limits) +
+                         restToRestBound(grasp_leave.front(), release_arrive.front(), limits);
+    const double zoned = zonedRestToRestBound(leave, grasp_arrive, limits) +
+                         zonedRestToRestBound(grasp_leave, release_arrive, limits);
     for (MoveRecord& move : result_.moves)
       if (move.index == motion_move_[i]) {
         move.duration_s = m.record.t_end - t_rest;
         move.bound_s = bound;
+        move.zone_bound_s = zoned;
       }
     result_.bound_s += bound;
+    result_.zone_bound_s += zoned;
     t_rest = m.record.t_end;
-    q_rest = q_release;
+    leave = i + 1 < motions_.size() && motions_[i + 1].record.kind == "retreat" ? motions_[i + 1].zone
+                                                                                 : release_arrive;
   }
+  const std::vector<JointVector> end{trajectory.points.back().q};
   result_.home_duration_s = trajectory.duration() - t_rest;
-  result_.home_bound_s = restToRestBound(q_rest, trajectory.points.back().q, options_.limits);
+  result_.home_bound_s = restToRestBound(leave.front(), end.front(), limits);
+  result_.home_zone_bound_s = zonedRestToRestBound(leave, end, limits);
   result_.bound_s += result_.home_bound_s;
+  result_.zone_bound_s += result_.home_zone_bound_s;
 }
 
 void TaskRun::checkGoal() {

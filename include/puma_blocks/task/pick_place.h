@@ -48,6 +48,9 @@ struct PlannedMotion {
   /// are measured (null for tool lines, measured on `checker`).
   std::shared_ptr<const CollisionChecker> clearance_checker;
   std::vector<JointVector> waypoints;  ///< the path's vertices (a tool line: its two ends)
+  /// Tool lines: the straight zone (TaskOptions::straight_height) by the grasp or release, as configurations from
+  /// the grasp outward, for the zoned lower bound (zonedRestToRestBound). Empty for transfers.
+  std::vector<JointVector> zone;
 };
 
 /// \brief The motions of one move, or why none was found.

@@ -91,6 +91,8 @@ struct MoveRecord {
   double margin = 0.0;  ///< m: the margin its transfers kept (TaskOptions::margin unless it left no room)
   /// s: the rest-to-rest lower bound over the same rests (restToRestBound: to the grasp, to the release).
   double bound_s = 0.0;
+  /// s: the sharper bound that also counts the straight zones at the grasp and release (zonedRestToRestBound).
+  double zone_bound_s = 0.0;
 };
 
 /// \brief The gripper closing on (attach) or opening from (detach) a block.
@@ -132,6 +134,10 @@ struct TaskResult {
   double bound_s = 0.0;          ///< s, rest-to-rest lower bound through the start, each grasp and release, the end
   double home_duration_s = 0.0;  ///< s, from the last release to the end (the return home)
   double home_bound_s = 0.0;     ///< s, the lower bound of that stretch
+  /// s: the bound that also counts the straight zones every grasp and release is reached and left by
+  /// (zonedRestToRestBound, summed like bound_s); bound_s <= zone_bound_s <= duration_s.
+  double zone_bound_s = 0.0;
+  double home_zone_bound_s = 0.0;  ///< s, its part from the last release to the end
   double home_margin = 0.0;      ///< m, the margin the return home kept
   int blends_reduced = 0;  ///< corners whose blend the re-check made smaller (or a stop) because it collided
   std::uint64_t checked_states = 0;  ///< states the final re-check checked one by one

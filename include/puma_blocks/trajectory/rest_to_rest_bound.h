@@ -17,6 +17,23 @@ double bangBangTime(double distance, double max_velocity, double max_acceleratio
 /// A straight joint-space line from a to b, timed time-optimally, takes exactly this long.
 double restToRestBound(const JointVector& from, const JointVector& to, const KinematicLimits& limits);
 
+/// \brief The shortest time in which one joint, starting at rest, can be `distance` from where it started (at any
+/// speed then): sqrt(2 d / a) when d <= v^2 / (2 a), else d / v + v / (2 a).
+double fromRestTime(double distance, double max_velocity, double max_acceleration);
+
+/// \brief A lower bound, sharper than restToRestBound, for a rest-to-rest motion whose ends are fixed stretches of
+/// path: it must leave rest at leave.front() through every configuration of `leave`, in order, and come to rest at
+/// arrive.front() having come through every configuration of `arrive`, in reverse order (both listed from the
+/// rest outward; one configuration: no fixed stretch). The task's straight tool lines are such stretches.
+///
+/// Each stretch takes at least the time the slowest joint needs, from rest, to reach the farthest of its
+/// configurations (fromRestTime). A joint that both stretches hold still (within `still_tolerance` rad) is at rest
+/// where they end, so it makes its whole move between them, rest to rest (bangBangTime); no other joint can be
+/// credited with more than restToRestBound. The bound is the larger of the two sums: for top-down tool lines on
+/// the Puma 560, joint 1 is such a joint (the wrist centre stays above the tool point, and joint 1 follows it).
+double zonedRestToRestBound(const std::vector<JointVector>& leave, const std::vector<JointVector>& arrive,
+                            const KinematicLimits& limits, double still_tolerance = 1e-9);
+
 /// \brief The sum of restToRestBound over consecutive configurations: a lower bound on any trajectory that is
 /// at rest at each of them, in order.
 double restToRestBound(const std::vector<JointVector>& rests, const KinematicLimits& limits);
