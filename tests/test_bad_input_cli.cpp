@@ -120,9 +120,10 @@ TEST(BadInputCli, UnknownCommandsOptionsAndMissingValues) {
   const CliRun missing = runCli("solve scenarios/seed-4-one-stack.yaml --time-limit", "bad_input_cmd");
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("time-limit"), std::string::npos) << missing.err;
-  const CliRun joints = runCli("fk --q 9 0 0 0 0 0", "bad_input_cmd");
+  // Forward kinematics takes any finite angles (outside the limits it warns); not a number is bad input.
+  const CliRun joints = runCli("fk --q 9 0 0 0 0 nan", "bad_input_cmd");
   EXPECT_EQ(joints.code, 2);
-  EXPECT_NE(joints.err.find("limits"), std::string::npos) << joints.err;
+  EXPECT_NE(joints.err.find("joint 6 is not finite"), std::string::npos) << joints.err;
   for (const CliRun* r : {&command, &option, &missing, &joints}) EXPECT_TRUE(r->out.empty()) << r->out;
 }
 

@@ -206,6 +206,25 @@ TEST_F(CliKinematics, BadInputExitsTwoWithAMessage) {
   }
 }
 
+// Corke's nominal pose qn has joint 3 at pi, past its 45 degree limit: the pose is still printed, and the
+// warning names joint 3 alone, with how far out it is.
+TEST_F(CliKinematics, FkComputesAnyAnglesAndNamesTheJointsOutsideTheirLimits) {
+  const CliRun r = run("fk 0 0.785398 3.141593 0 0.785398 0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // qn's flange, from the DH table: about (0.5963, -0.1500, -0.0144).
+  EXPECT_NEAR(j.at("matrix")[0][3].get<double>(), 0.5963, 1e-3);
+  EXPECT_NEAR(j.at("matrix")[1][3].get<double>(), -0.15005, 1e-4);
+  EXPECT_NEAR(j.at("matrix")[2][3].get<double>(), -0.0144, 1e-3);
+  EXPECT_NE(r.err.find("joint 3 (j3)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("by 2.35619"), std::string::npos) << r.err;  // pi - 45 degrees
+  for (const char* other : {"joint 1", "joint 2", "joint 4", "joint 5", "joint 6"})
+    EXPECT_EQ(r.err.find(other), std::string::npos) << other << "\n" << r.err;
+  const CliRun inside = run("fk 0 0.785398 -1 0 0.785398 0");
+  EXPECT_EQ(inside.code, 0);
+  EXPECT_EQ(inside.err, "");
+}
+
 TEST_F(CliKinematics, HelpExitsZero) {
   const CliRun r = run("ik --help");
   EXPECT_EQ(r.code, 0);
