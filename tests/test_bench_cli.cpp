@@ -19,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ompl/config.h>
+
 #include "cli_runner.h"
 
 namespace puma_blocks {
@@ -99,6 +101,11 @@ TEST(CliBench, ItsLogLoadsIntoOmplsDatabaseWithOneRowPerRun) {
             (std::vector<std::string>{"geometric_RRT|3", "geometric_RRTConnect|3"}));
   EXPECT_EQ(sql(db, "SELECT query, scenario, seed, shard, runcount FROM experiments"),
             std::vector<std::string>{"home|seed-3-scattered|1|1/1|3"});
+  // The version OMPL's log line leaves empty on Debian (OMPL_VERSION is ""), from the numeric macros.
+  const std::string version = std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+                              std::to_string(OMPL_PATCH_VERSION);
+  EXPECT_EQ(readFile(dir + "/home.log").rfind("OMPL version " + version + "\n", 0), 0u) << "the log's first line";
+  EXPECT_EQ(sql(db, "SELECT version FROM experiments"), std::vector<std::string>{"OMPL " + version});
   // Every run has its time, memory, outcome, checks and remaining distance; solved ones their path length.
   EXPECT_EQ(sql(db, "SELECT COUNT(*) FROM runs WHERE time > 0 AND memory IS NOT NULL AND solved IN (0, 1) AND "
                     "valid_checks > 0 AND motion_checks > 0 AND solution_difference >= 0"),

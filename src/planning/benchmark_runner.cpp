@@ -5,11 +5,13 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/config.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/String.h>
 #include <ompl/util/Time.h>
@@ -292,7 +294,20 @@ std::vector<Experiment> runBenchmark(std::shared_ptr<const RobotModel> robot, co
 bool writeBenchmarkLog(const Experiment& experiment, std::ostream& out) {
   // The writer needs a setup to exist but reads nothing from it.
   og::SimpleSetup placeholder(std::make_shared<ob::RealVectorStateSpace>(1));
-  return ExperimentLog(placeholder, experiment).saveResultsToStream(out);
+  std::ostringstream log;
+  if (!ExperimentLog(placeholder, experiment).saveResultsToStream(log)) return false;
+  // OMPL writes its version from the OMPL_VERSION string, which Debian's build leaves empty (its numeric parts
+  // are set): the line is filled in from those, so ompl_benchmark_statistics records which OMPL ran.
+  std::string text = log.str();
+  const std::string empty = "OMPL version \n", line = "OMPL version " + omplVersion() + "\n";
+  if (const std::size_t at = text.find(empty); at != std::string::npos) text.replace(at, empty.size(), line);
+  out << text;
+  return static_cast<bool>(out);
+}
+
+std::string omplVersion() {
+  return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+         std::to_string(OMPL_PATCH_VERSION);
 }
 
 }  // namespace puma_blocks

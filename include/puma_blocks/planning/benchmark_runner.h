@@ -69,4 +69,7 @@ std::vector<ompl::tools::Benchmark::CompleteExperiment> runBenchmark(std::shared
 /// ompl::tools::Benchmark::saveResultsToStream. \returns false when it has no planners or the stream fails.
 bool writeBenchmarkLog(const ompl::tools::Benchmark::CompleteExperiment& experiment, std::ostream& out);
 
+/// \brief The installed OMPL's version, "major.minor.patch" (the log's "OMPL version" line).
+std::string omplVersion();
+
 }  // namespace puma_blocks
