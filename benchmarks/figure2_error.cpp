@@ -4,7 +4,7 @@
 // seed-5-two-stacks to 0.2 m above the destination, on the far side of the wall).
 //
 // The planners run unchanged: traceConvergence() reads each run's planner data when its termination condition
-// is evaluated, once per iteration (see include/puma_blocks/planning/benchmark_convergence.h).
+// is evaluated, once per iteration (see include/puma_blocks/bench/benchmark_convergence.h).
 //
 // Run: build/benchmarks/figure2_error [--trials 100] [--max-iterations 10000] [--seed 1] [--threads 2]
 //        [--scenario scenarios/seed-5-two-stacks.yaml] [--out figure2_error.csv]
@@ -27,8 +27,8 @@
 #include "../tests/planning_queries.h"
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/common/data_paths.h"
-#include "puma_blocks/planning/benchmark_convergence.h"
-#include "puma_blocks/planning/benchmark_runner.h"
+#include "puma_blocks/bench/benchmark_convergence.h"
+#include "puma_blocks/bench/benchmark_runner.h"
 
 namespace {
 

@@ -14,7 +14,7 @@
 
 #include "planning_queries.h"
 #include "puma_blocks/common/data_paths.h"
-#include "puma_blocks/planning/benchmark_convergence.h"
+#include "puma_blocks/bench/benchmark_convergence.h"
 #include "puma_blocks/planning/planning_setup.h"
 
 namespace ob = ompl::base;

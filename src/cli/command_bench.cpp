@@ -15,8 +15,8 @@
 #include "puma_blocks/common/cancellation.h"
 #include "puma_blocks/common/input_error.h"
 #include "puma_blocks/io/atomic_file.h"
-#include "puma_blocks/planning/benchmark_queries.h"
-#include "puma_blocks/planning/benchmark_runner.h"
+#include "puma_blocks/bench/benchmark_queries.h"
+#include "puma_blocks/bench/benchmark_runner.h"
 #include "puma_blocks/planning/planner_registry.h"
 #include "scene_loading.h"
 
@@ -66,12 +66,12 @@ void shardFrom(const po::variables_map& vm, BenchmarkSettings& settings) {
   settings.shard_count = static_cast<unsigned int>(n);
 }
 
-std::vector<TransferQuery> selectQueries(const BenchmarkQuerySet& set, const std::string& wanted) {
+std::vector<MotionQuery> selectQueries(const BenchmarkQuerySet& set, const std::string& wanted) {
   if (set.queries.empty())
     throw UsageError("the scenario gives no queries: " + set.task_failure +
                      " (bench measures the transfers of its solved task and the scenario's 'queries')");
   if (wanted == "all") return set.queries;
-  for (const TransferQuery& q : set.queries)
+  for (const MotionQuery& q : set.queries)
     if (q.name == wanted) return {q};
   throw UsageError("--query: no query '" + wanted + "'; this scenario has: all, " + queryNames(set.queries));
 }
@@ -210,14 +210,14 @@ int runBench(const std::vector<std::string>& args) {
   if (cancelRequested()) return interrupted();
   if (help || vm.count("list")) {
     std::cout << (help ? "Queries of " + scene.scenario.name + ": " : "");
-    for (const TransferQuery& q : set.queries) std::cout << q.name << (help ? " " : "\n");
+    for (const MotionQuery& q : set.queries) std::cout << q.name << (help ? " " : "\n");
     if (help) std::cout << "\n";
     return kExitOk;
   }
   if (!set.task_solved && !quiet)
     std::fprintf(stderr, "bench: note: the task was not solved (%s); its transfers up to the failure are used\n",
                  set.task_failure.c_str());
-  const std::vector<TransferQuery> queries = selectQueries(set, vm["query"].as<std::string>());
+  const std::vector<MotionQuery> queries = selectQueries(set, vm["query"].as<std::string>());
   if (!quiet)
     std::fprintf(stderr, "bench: %zu quer%s x %zu planner%s x %u runs (seed %llu, shard %u/%u, %u thread%s)\n",
                  queries.size(), queries.size() == 1 ? "y" : "ies", settings.planners.size(),

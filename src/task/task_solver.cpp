@@ -185,7 +185,7 @@ void TaskRun::record(int move_index, std::vector<PlannedMotion> motions) {
   for (PlannedMotion& m : motions) {
     if (m.record.planner != "tool-line" && !m.waypoints.empty()) {
       const std::string name = move_index < 0 ? m.record.kind : "move" + std::to_string(move_index + 1) + "-" + m.record.kind;
-      result_.transfers.push_back(TransferQuery{name, m.waypoints.front(), m.waypoints.back(), m.checker->world()});
+      result_.transfers.push_back(MotionQuery{name, m.waypoints.front(), m.waypoints.back(), m.checker->world()});
     }
     motions_.push_back(std::move(m));
     motion_move_.push_back(move_index);

@@ -12,6 +12,7 @@
 
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/planning/motion_planner.h"
+#include "puma_blocks/planning/motion_query.h"
 #include "puma_blocks/scenario/scenario.h"
 #include "puma_blocks/trajectory/kinematic_limits.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
@@ -112,13 +113,6 @@ struct TaskTiming {
   double tool_lines_s = 0.0;  ///< straight tool lines (IK along them) with their checks
 };
 
-/// \brief A transfer the solve planned, as a stand-alone query (for benchmarks): endpoints and the scene.
-struct TransferQuery {
-  std::string name;  ///< e.g. "move3-transfer-to-place", "home"
-  JointVector from{}, to{};
-  WorldState world;  ///< block positions, held block and allowed contacts during the transfer
-};
-
 /// \brief Outcome of a solve. A failure is a value: which move, why, and everything planned before it.
 struct TaskResult {
   bool solved = false;
@@ -142,7 +136,7 @@ struct TaskResult {
   int blends_reduced = 0;  ///< corners whose blend the re-check made smaller (or a stop) because it collided
   std::uint64_t checked_states = 0;  ///< states the final re-check checked one by one
   std::uint64_t recheck_bounds = 0;  ///< distance bounds by which it proved stretches free (trajectory_recheck.h)
-  std::vector<TransferQuery> transfers;  ///< every planned transfer, in order
+  std::vector<MotionQuery> transfers;  ///< every planned transfer as a stand-alone query, in order
   TaskTiming timing;
 };
 

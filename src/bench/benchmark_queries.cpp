@@ -1,4 +1,4 @@
-#include "puma_blocks/planning/benchmark_queries.h"
+#include "puma_blocks/bench/benchmark_queries.h"
 
 #include <algorithm>
 #include <chrono>
@@ -28,15 +28,15 @@ BenchmarkQuerySet benchmarkQueries(std::shared_ptr<const RobotModel> robot, cons
   const WorldState initial = WorldState::initial(scenario);
   for (const Query& q : scenario.queries) {
     const bool taken = std::any_of(set.queries.begin(), set.queries.end(),
-                                   [&](const TransferQuery& t) { return t.name == q.name; });
-    set.queries.push_back(TransferQuery{taken ? q.name + "-query" : q.name, q.from, q.to, initial});
+                                   [&](const MotionQuery& t) { return t.name == q.name; });
+    set.queries.push_back(MotionQuery{taken ? q.name + "-query" : q.name, q.from, q.to, initial});
   }
   return set;
 }
 
-std::string queryNames(const std::vector<TransferQuery>& queries) {
+std::string queryNames(const std::vector<MotionQuery>& queries) {
   std::string out;
-  for (const TransferQuery& q : queries) out += (out.empty() ? "" : ", ") + q.name;
+  for (const MotionQuery& q : queries) out += (out.empty() ? "" : ", ") + q.name;
   return out;
 }
 

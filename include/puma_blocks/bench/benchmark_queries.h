@@ -16,7 +16,7 @@ namespace puma_blocks {
 
 /// \brief A scenario's benchmark queries, and how the solve that produced them went.
 struct BenchmarkQuerySet {
-  std::vector<TransferQuery> queries;  ///< the task's transfers in order, then the scenario's named queries
+  std::vector<MotionQuery> queries;  ///< the task's transfers in order, then the scenario's named queries
   bool task_solved = false;            ///< false also when the scenario has no goal
   std::string task_failure;            ///< why the solve failed (its transfers up to the failure are kept)
   double solve_seconds = 0.0;          ///< wall time of the solve
@@ -31,6 +31,6 @@ BenchmarkQuerySet benchmarkQueries(std::shared_ptr<const RobotModel> robot, cons
                                    const SelfCollisionMatrix& self_collision, std::uint64_t seed);
 
 /// \brief "a, b, c" of the query names, for messages.
-std::string queryNames(const std::vector<TransferQuery>& queries);
+std::string queryNames(const std::vector<MotionQuery>& queries);
 
 }  // namespace puma_blocks

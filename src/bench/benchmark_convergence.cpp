@@ -1,4 +1,4 @@
-#include "puma_blocks/planning/benchmark_convergence.h"
+#include "puma_blocks/bench/benchmark_convergence.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "puma_blocks/planning/benchmark_runner.h"
+#include "puma_blocks/bench/benchmark_runner.h"
 
 #include <algorithm>
 #include <atomic>
@@ -16,8 +16,8 @@
 #include <ompl/util/String.h>
 #include <ompl/util/Time.h>
 
+#include "puma_blocks/bench/benchmark_convergence.h"
 #include "puma_blocks/common/cancellation.h"
-#include "puma_blocks/planning/benchmark_convergence.h"
 #include "puma_blocks/planning/planner_registry.h"
 #include "puma_blocks/planning/planning_setup.h"
 #include "puma_blocks/planning/seed_sequence.h"
@@ -97,7 +97,7 @@ struct Unit {
 };
 
 // One run of one planner: its own setup, seeded, through its own Benchmark.
-Experiment runUnit(const std::shared_ptr<const CollisionChecker>& checker, const TransferQuery& query,
+Experiment runUnit(const std::shared_ptr<const CollisionChecker>& checker, const MotionQuery& query,
                    const std::string& planner, const Unit& unit, const BenchmarkSettings& settings) {
   const unsigned int run = unit.run;
   PlanOptions options;
@@ -230,11 +230,11 @@ bool inShard(std::size_t query, unsigned int run, const BenchmarkSettings& setti
 
 std::vector<Experiment> runBenchmark(std::shared_ptr<const RobotModel> robot, const Scenario& scenario,
                                      const SelfCollisionMatrix& self_collision,
-                                     const std::vector<TransferQuery>& queries, const BenchmarkSettings& settings) {
+                                     const std::vector<MotionQuery>& queries, const BenchmarkSettings& settings) {
   checkSettings(settings);
   const ompl::time::point start = ompl::time::now();
   std::vector<std::shared_ptr<const CollisionChecker>> checkers;
-  for (const TransferQuery& q : queries)
+  for (const MotionQuery& q : queries)
     checkers.push_back(std::make_shared<const CollisionChecker>(robot, scenario, q.world, self_collision));
 
   std::vector<Unit> units;

@@ -14,8 +14,8 @@
 
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/model/robot_model.h"
+#include "puma_blocks/planning/motion_query.h"
 #include "puma_blocks/scenario/scenario.h"
-#include "puma_blocks/task/task_solver.h"
 
 namespace puma_blocks {
 
@@ -62,7 +62,7 @@ bool inShard(std::size_t query, unsigned int run, const BenchmarkSettings& setti
 std::vector<ompl::tools::Benchmark::CompleteExperiment> runBenchmark(std::shared_ptr<const RobotModel> robot,
                                                                     const Scenario& scenario,
                                                                     const SelfCollisionMatrix& self_collision,
-                                                                    const std::vector<TransferQuery>& queries,
+                                                                    const std::vector<MotionQuery>& queries,
                                                                     const BenchmarkSettings& settings);
 
 /// \brief Writes an experiment in OMPL's benchmark log format (what `ompl_benchmark_statistics` reads), through
