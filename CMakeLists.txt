@@ -29,6 +29,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
+# TinyXML (the SRDF reader) has no CMake config; liburdfdom-dev depends on libtinyxml-dev, so it is there.
+find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 
 # OMPL 1.5 ships no imported target; wrap it so its headers are SYSTEM (no -Wpedantic noise).
 add_library(puma_ompl INTERFACE)
@@ -75,7 +78,8 @@ target_compile_definitions(puma_blocks_core
 # PumaBlocksConfig.cmake creates.
 target_link_libraries(puma_blocks_core
   PUBLIC Eigen3::Eigen $<BUILD_INTERFACE:puma_ompl> $<INSTALL_INTERFACE:PumaBlocks::ompl> Threads::Threads
-  PRIVATE fcl urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE fcl urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json ${TINYXML_LIBRARY} ${CMAKE_DL_LIBS})
+target_include_directories(puma_blocks_core SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
 
 file(GLOB PUMA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(puma-blocks ${PUMA_CLI_SOURCES})

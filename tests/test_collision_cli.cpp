@@ -88,20 +88,19 @@ TEST(CheckCommand, BadInputExitsTwo) {
   EXPECT_EQ(few.code, 2);
   EXPECT_NE(few.err.find("six joint values"), std::string::npos) << few.err;
   EXPECT_EQ(cli("check").code, 2);
-  const CliRun matrix = cli("check " + kScene + " 0 0 0 0 0 0 --matrix /nonexistent/m.yaml");
+  const CliRun matrix = cli("check " + kScene + " 0 0 0 0 0 0 --matrix /nonexistent/m.srdf");
   EXPECT_EQ(matrix.code, 2);
-  EXPECT_NE(matrix.err.find("/nonexistent/m.yaml"), std::string::npos) << matrix.err;
+  EXPECT_NE(matrix.err.find("/nonexistent/m.srdf"), std::string::npos) << matrix.err;
 }
 
 TEST(SelfCollisionMatrixCommand, WritesAFileTheCheckerReads) {
-  const std::string out = ::testing::TempDir() + "puma_blocks_scm_" + std::to_string(::getpid()) + ".yaml";
+  const std::string out = ::testing::TempDir() + "puma_blocks_scm_" + std::to_string(::getpid()) + ".srdf";
   const CliRun r = cli("self-collision-matrix --samples 2000 --seed 3 --out '" + out + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(out);
-  std::string first, second;
-  std::getline(in, first);
-  std::getline(in, second);
-  EXPECT_NE(second.find("self-collision-matrix --samples 2000 --seed 3"), std::string::npos) << second;
+  std::string line;
+  for (int k = 0; k < 4; ++k) std::getline(in, line);
+  EXPECT_NE(line.find("self-collision-matrix, options samples 2000, seed 3"), std::string::npos) << line;
   const RobotModel robot = RobotModel::fromUrdfFile(defaultUrdfPath());
   const SelfCollisionMatrix m = SelfCollisionMatrix::load(out, robot);
   EXPECT_FALSE(m.disabled.empty());

@@ -47,27 +47,51 @@ TEST(SelfCollisionMatrix, ShippedFileLoadsAndNamesRealLinks) {
   EXPECT_FALSE(asSet(m).count({"link4", "link6"}));      // touch only with the wrist bent
 }
 
-TEST(SelfCollisionMatrix, AcceptsPairsWithAndWithoutReasons) {
-  const std::string path = writeTemp("scm_ok.yaml", "# comment\ndisabled:\n  - [link1, link2]\n  - [link2, link3, never]\n");
-  const SelfCollisionMatrix m = SelfCollisionMatrix::load(path, *test::puma());
-  ASSERT_EQ(m.disabled.size(), 2u);
-  EXPECT_EQ(m.disabled[1], (std::pair<std::string, std::string>{"link2", "link3"}));
+std::string srdf(const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<robot name=\"puma560\">\n" + body + "</robot>\n";
 }
 
-TEST(SelfCollisionMatrix, BadFilesNameTheFileAndTheEntry) {
-  const std::string unknown = writeTemp("scm_unknown.yaml", "disabled:\n  - [link1, link2]\n  - [link2, elbow, never]\n");
-  EXPECT_NE(errorOf(unknown).find(unknown + ": disabled[1]: unknown link 'elbow'"), std::string::npos) << errorOf(unknown);
-  const std::string reason = writeTemp("scm_reason.yaml", "disabled:\n  - [link1, link2, sometimes]\n");
-  EXPECT_NE(errorOf(reason).find("disabled[0][2]"), std::string::npos) << errorOf(reason);
-  const std::string shape = writeTemp("scm_shape.yaml", "disabled:\n  - link1\n");
-  EXPECT_NE(errorOf(shape).find("disabled[0]: expected [link_a, link_b]"), std::string::npos) << errorOf(shape);
-  const std::string key = writeTemp("scm_key.yaml", "disable:\n  - [link1, link2]\n");
-  EXPECT_NE(errorOf(key).find("disable: unknown key"), std::string::npos) << errorOf(key);
-  const std::string twice = writeTemp("scm_twice.yaml", "disabled:\n  - [link1, link1]\n");
+// MoveIt Setup Assistant's output: other SRDF elements beside the pairs, reasons optional.
+TEST(SelfCollisionMatrix, ReadsTheDisabledPairsOfAMoveItSrdf) {
+  const std::string path = writeTemp("scm_ok.srdf", srdf(
+      "  <!-- a comment -->\n"
+      "  <group name=\"arm\"><chain base_link=\"base_link\" tip_link=\"tool\"/></group>\n"
+      "  <virtual_joint name=\"fixed\" type=\"fixed\" parent_frame=\"world\" child_link=\"base_link\"/>\n"
+      "  <disable_collisions link1=\"link1\" link2=\"link2\"/>\n"
+      "  <disable_collisions link1=\"link2\" link2=\"link3\" reason=\"Never\"/>\n"
+      "  <disable_collisions link1=\"link3\" link2=\"link4\" reason=\"User\"/>\n"));
+  const SelfCollisionMatrix m = SelfCollisionMatrix::load(path, *test::puma());
+  ASSERT_EQ(m.disabled.size(), 3u);
+  EXPECT_EQ(m.disabled[1], (std::pair<std::string, std::string>{"link2", "link3"}));
+  EXPECT_EQ(m.robot, "puma560");
+}
+
+TEST(SelfCollisionMatrix, BadFilesNameTheFileTheElementAndItsLine) {
+  const std::string unknown = writeTemp("scm_unknown.srdf", srdf(
+      "  <disable_collisions link1=\"link1\" link2=\"link2\"/>\n"
+      "  <disable_collisions link1=\"link2\" link2=\"elbow\" reason=\"Never\"/>\n"));
+  EXPECT_NE(errorOf(unknown).find(unknown + ": disable_collisions[1]: unknown link 'elbow'"), std::string::npos)
+      << errorOf(unknown);
+  const std::string reason = writeTemp("scm_reason.srdf", srdf(
+      "  <disable_collisions link1=\"link1\" link2=\"link2\" reason=\"Sometimes\"/>\n"));
+  EXPECT_NE(errorOf(reason).find("disable_collisions[0].reason: is 'Sometimes' (line 3); expected one of Adjacent"),
+            std::string::npos) << errorOf(reason);
+  const std::string missing = writeTemp("scm_missing.srdf", srdf("  <disable_collisions link1=\"link1\"/>\n"));
+  EXPECT_NE(errorOf(missing).find("disable_collisions[0]: expected attribute link2="), std::string::npos)
+      << errorOf(missing);
+  const std::string element = writeTemp("scm_element.srdf", srdf("  <disable_colisions link1=\"a\" link2=\"b\"/>\n"));
+  EXPECT_NE(errorOf(element).find("disable_colisions: unknown SRDF element (line 3)"), std::string::npos)
+      << errorOf(element);
+  const std::string twice = writeTemp("scm_twice.srdf", srdf("  <disable_collisions link1=\"link1\" link2=\"link1\"/>\n"));
   EXPECT_NE(errorOf(twice).find("twice"), std::string::npos) << errorOf(twice);
-  const std::string yaml = writeTemp("scm_yaml.yaml", "disabled: [[link1, link2\n");
-  EXPECT_NE(errorOf(yaml).find("not valid YAML"), std::string::npos) << errorOf(yaml);
-  EXPECT_NE(errorOf("/nonexistent/scm.yaml").find("/nonexistent/scm.yaml: cannot be opened"), std::string::npos);
+  const std::string xml = writeTemp("scm_xml.srdf", "<robot name=\"puma560\">\n  <disable_collisions link1=\"a\"\n");
+  EXPECT_NE(errorOf(xml).find("is not valid XML"), std::string::npos) << errorOf(xml);
+  const std::string root = writeTemp("scm_root.srdf", "<?xml version=\"1.0\"?>\n<disabled/>\n");
+  EXPECT_NE(errorOf(root).find("expected an SRDF"), std::string::npos) << errorOf(root);
+  const std::string other = writeTemp("scm_other.srdf", "<robot name=\"panda\"/>\n");
+  EXPECT_NE(errorOf(other).find("robot: is named 'panda'; the URDF's robot is 'puma560'"), std::string::npos)
+      << errorOf(other);
+  EXPECT_NE(errorOf("/nonexistent/scm.srdf").find("/nonexistent/scm.srdf: cannot be opened"), std::string::npos);
   // Without a robot only the structure is checked; validate() then finds the name.
   const SelfCollisionMatrix m = SelfCollisionMatrix::load(unknown);
   EXPECT_THROW(m.validate(*test::puma()), InputError);
@@ -107,13 +131,15 @@ TEST(SelfCollisionAnalysis, ClassifiesAdjacentAlwaysNeverAndChecked) {
   for (std::size_t i = 0; i < a.pairs.size(); ++i) EXPECT_EQ(a.pairs[i].contacts, b.pairs[i].contacts);
 }
 
-TEST(SelfCollisionAnalysis, YamlRoundTripsThroughLoad) {
+TEST(SelfCollisionAnalysis, SrdfRoundTripsThroughLoad) {
   SelfCollisionSampling sampling;
   sampling.samples = 500;
   const SelfCollisionAnalysis a = analyzeSelfCollision(*test::puma(), sampling);
-  const std::string text = a.toYaml("first line\nsecond line");
-  EXPECT_EQ(text.rfind("# first line\n# second line\ndisabled:\n", 0), 0u) << text;
-  const SelfCollisionMatrix m = SelfCollisionMatrix::load(writeTemp("scm_roundtrip.yaml", text), *test::puma());
+  const std::string text = a.toSrdf("puma560", "first line\nthe option --out");
+  EXPECT_NE(text.find("<!--\n  first line\n  the option - -out\n-->\n<robot name=\"puma560\">\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("reason=\"Adjacent\"/>"), std::string::npos) << text;
+  const SelfCollisionMatrix m = SelfCollisionMatrix::load(writeTemp("scm_roundtrip.srdf", text), *test::puma());
   EXPECT_EQ(asSet(m), asSet(a.matrix()));
 }
 
@@ -125,9 +151,8 @@ TEST(SelfCollisionAnalysis, ShippedFileIsReproducible) {
   sampling.padding = 0.01;
   std::ifstream in(SelfCollisionMatrix::defaultPath());
   std::string header;
-  std::getline(in, header);
-  std::getline(in, header);
-  EXPECT_NE(header.find("--samples 200000 --seed 1 --padding 0.01"), std::string::npos) << header;
+  for (int line = 0; line < 4; ++line) std::getline(in, header);
+  EXPECT_NE(header.find("options samples 200000, seed 1, padding 0.01"), std::string::npos) << header;
   const SelfCollisionAnalysis a = analyzeSelfCollision(*test::puma(), sampling);
   EXPECT_EQ(asSet(a.matrix()), asSet(test::shippedMatrix()));
 }

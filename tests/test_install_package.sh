@@ -14,7 +14,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 "$cmake_cmd" --install "$build" --prefix "$prefix" >"$work/install.log"
 data="$prefix/share/puma-blocks"
 for f in include/puma_blocks/puma_blocks.h include/puma_blocks/task/task_solver.h \
-         share/puma-blocks/puma560/puma560.urdf share/puma-blocks/config/puma560_self_collision.yaml \
+         share/puma-blocks/puma560/puma560.urdf share/puma-blocks/config/puma560.srdf \
          share/puma-blocks/config/puma560_limits.yaml share/puma-blocks/scenarios/seed-3-scattered.yaml \
          share/puma-blocks/viewer/app.js bin/puma-blocks; do
   [ -e "$prefix/$f" ] || fail "not installed: $f"

@@ -47,7 +47,7 @@ int runCheck(const std::vector<std::string>& args) {
       ("help", "show this help")
       ("deg", "joint values are in degrees (default radians)")
       ("json", "print JSON: {\"valid\", \"within_limits\", \"collisions\": [[a, b], ...], \"clearance\", \"nearest\": [a, b]}")
-      ("matrix", po::value<std::string>(), "self-collision matrix YAML (default: the shipped one)")
+      ("matrix", po::value<std::string>(), "self-collision matrix SRDF (default: the shipped config/puma560.srdf)")
       ("scenario", po::value<std::string>(), "scenario file")
       ("q", po::value<std::vector<double>>()->multitoken(), "joint values Q1..Q6");
   po::positional_options_description positional;

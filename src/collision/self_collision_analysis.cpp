@@ -119,15 +119,22 @@ SelfCollisionMatrix SelfCollisionAnalysis::matrix() const {
   return m;
 }
 
-std::string SelfCollisionAnalysis::toYaml(const std::string& header) const {
+std::string SelfCollisionAnalysis::toSrdf(const std::string& robot_name, const std::string& header) const {
+  std::string comment = header;
+  for (std::size_t at; (at = comment.find("--")) != std::string::npos;) comment.replace(at, 2, "- -");
   std::ostringstream out;
-  std::istringstream lines(header);
-  for (std::string line; std::getline(lines, line);) out << "#" << (line.empty() ? "" : " ") << line << "\n";
-  out << "disabled:\n";
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!--\n";
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
+  out << "-->\n<robot name=\"" << robot_name << "\">\n";
   for (const SelfCollisionPairResult& r : pairs) {
     if (r.reason == Reason::Checked) continue;
-    out << "  - [" << r.first << ", " << r.second << ", " << reasonName(r.reason) << "]\n";
+    std::string reason = reasonName(r.reason);
+    reason[0] = static_cast<char>(reason[0] - 'a' + 'A');  // MoveIt's spelling: Adjacent, Never, Always
+    out << "  <disable_collisions link1=\"" << r.first << "\" link2=\"" << r.second << "\" reason=\"" << reason
+        << "\"/>\n";
   }
+  out << "</robot>\n";
   return out.str();
 }
 

@@ -1,65 +1,78 @@
-// Reading and checking the self-collision matrix file (config/puma560_self_collision.yaml).
+// Reading and checking the self-collision matrix, kept as MoveIt keeps it: the <disable_collisions> elements of an
+// SRDF (config/puma560.srdf), as MoveIt Setup Assistant writes them.
 
-#include <fstream>
-#include <sstream>
+#include <algorithm>
+#include <array>
+#include <string_view>
 
-#include <yaml-cpp/yaml.h>
+#include <tinyxml.h>
 
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/common/data_paths.h"
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/common/text_file.h"
 
 namespace puma_blocks {
 
 namespace {
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot be opened (missing or unreadable self-collision matrix)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// The elements an SRDF may hold (MoveIt's srdfdom); only disable_collisions is read, the others are left alone.
+constexpr std::array<std::string_view, 10> kSrdfElements{
+    "group",         "group_state",        "end_effector", "virtual_joint",          "passive_joint",
+    "disable_collisions", "disable_default_collisions", "enable_collisions", "link_sphere_approximation",
+    "joint_property"};
+
+// The reasons MoveIt Setup Assistant writes.
+constexpr std::array<std::string_view, 5> kReasons{"Adjacent", "Never", "Always", "Default", "User"};
+
+template <std::size_t N>
+std::string joined(const std::array<std::string_view, N>& names) {
+  std::string out;
+  for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+  return out;
 }
 
-std::string linkName(const YAML::Node& node, const std::string& path, const std::string& field) {
-  if (!node.IsScalar() || node.as<std::string>().empty())
-    throw InputError(path, field, "expected a link name");
-  return node.as<std::string>();
+std::string linkAttribute(const TiXmlElement& e, const char* name, const std::string& path, const std::string& field) {
+  const char* value = e.Attribute(name);
+  if (!value || !*value)
+    throw InputError(path, field, std::string("expected attribute ") + name + "=\"LINK\" naming a link (line " +
+                                      std::to_string(e.Row()) + ")");
+  return value;
 }
 
 }  // namespace
 
 SelfCollisionMatrix SelfCollisionMatrix::load(const std::string& path) {
-  const std::string text = readText(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", "is not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
-  if (!root.IsMap()) throw InputError(path, "", "expected a mapping with the key 'disabled'");
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    if (key != "disabled") throw InputError(path, key, "unknown key; expected only 'disabled'");
-  }
-  const YAML::Node list = root["disabled"];
-  if (!list || !list.IsSequence())
-    throw InputError(path, "disabled", "expected a list of link pairs [[a, b, reason], ...]");
+  const std::string text = readTextFile(path, "missing or unreadable self-collision matrix");
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  if (doc.Error())
+    throw InputError(path, "", std::string("is not valid XML: ") + doc.ErrorDesc() + " (line " +
+                                   std::to_string(doc.ErrorRow()) + ", column " + std::to_string(doc.ErrorCol()) + ")");
+  const TiXmlElement* root = doc.RootElement();
+  if (!root || root->ValueStr() != "robot")
+    throw InputError(path, root ? root->ValueStr() : "", "expected an SRDF: a <robot name=\"...\"> root element");
   SelfCollisionMatrix m;
   m.source = path;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string field = "disabled[" + std::to_string(i) + "]";
-    const YAML::Node entry = list[i];
-    if (!entry.IsSequence() || entry.size() < 2 || entry.size() > 3)
-      throw InputError(path, field, "expected [link_a, link_b] or [link_a, link_b, reason]");
-    std::string a = linkName(entry[0], path, field + "[0]");
-    std::string b = linkName(entry[1], path, field + "[1]");
-    if (a == b) throw InputError(path, field, "names link '" + a + "' twice; expected two different links");
-    if (entry.size() == 3) {
-      const std::string reason = entry[2].IsScalar() ? entry[2].as<std::string>() : "";
-      if (reason != "adjacent" && reason != "never" && reason != "always")
-        throw InputError(path, field + "[2]", "expected a reason: adjacent, never or always");
-    }
+  if (const char* name = root->Attribute("name")) m.robot = name;
+  int index = 0;
+  for (const TiXmlElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string& element = e->ValueStr();
+    if (std::find(kSrdfElements.begin(), kSrdfElements.end(), element) == kSrdfElements.end())
+      throw InputError(path, element, "unknown SRDF element (line " + std::to_string(e->Row()) + "); expected one of " +
+                                          joined(kSrdfElements));
+    if (element != "disable_collisions") continue;
+    const std::string field = "disable_collisions[" + std::to_string(index++) + "]";
+    std::string a = linkAttribute(*e, "link1", path, field);
+    std::string b = linkAttribute(*e, "link2", path, field);
+    if (a == b)
+      throw InputError(path, field, "names link '" + a + "' twice (line " + std::to_string(e->Row()) +
+                                        "); expected two different links");
+    if (const char* reason = e->Attribute("reason"))
+      if (std::find(kReasons.begin(), kReasons.end(), std::string_view(reason)) == kReasons.end())
+        throw InputError(path, field + ".reason", "is '" + std::string(reason) + "' (line " +
+                                                       std::to_string(e->Row()) + "); expected one of " +
+                                                       joined(kReasons));
     m.disabled.emplace_back(std::move(a), std::move(b));
   }
   return m;
@@ -71,14 +84,16 @@ SelfCollisionMatrix SelfCollisionMatrix::load(const std::string& path, const Rob
   return m;
 }
 
-std::string SelfCollisionMatrix::defaultPath() { return dataPath("config/puma560_self_collision.yaml"); }
+std::string SelfCollisionMatrix::defaultPath() { return dataPath("config/puma560.srdf"); }
 
 void SelfCollisionMatrix::validate(const RobotModel& robot) const {
   const std::string where = source.empty() ? "self-collision matrix" : source;
+  if (!this->robot.empty() && this->robot != robot.name())
+    throw InputError(where, "robot", "is named '" + this->robot + "'; the URDF's robot is '" + robot.name() + "'");
   for (std::size_t i = 0; i < disabled.size(); ++i) {
     for (const std::string* name : {&disabled[i].first, &disabled[i].second}) {
       if (robot.linkIndex(*name) < 0)
-        throw InputError(where, "disabled[" + std::to_string(i) + "]",
+        throw InputError(where, "disable_collisions[" + std::to_string(i) + "]",
                          "unknown link '" + *name + "' (not in robot '" + robot.name() + "')");
     }
   }

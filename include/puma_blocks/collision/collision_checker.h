@@ -62,14 +62,18 @@ struct SelfCollisionMatrix {
   std::vector<std::pair<std::string, std::string>> disabled;  ///< link names
   /// Where the matrix was read from ("" when built in code); names it in error messages.
   std::string source;
-  /// Reads config/…yaml (`disabled: [[a, b], ...]`, or `[a, b, reason]` with reason adjacent, never or always).
-  /// \throws InputError naming the file, the entry (`disabled[3]`) and what was expected.
+  /// The robot the file is for (the SRDF's <robot name>; "" when built in code or not named).
+  std::string robot;
+  /// Reads an SRDF (MoveIt's semantic robot description): its <disable_collisions link1= link2= reason=/>
+  /// elements, reason one of Adjacent, Never, Always, Default, User; the other SRDF elements are left alone.
+  /// \throws InputError naming the file, the element (`disable_collisions[3]`, with its line) and what was expected.
   static SelfCollisionMatrix load(const std::string& path);
   /// As load(path), then validate(robot).
   static SelfCollisionMatrix load(const std::string& path, const RobotModel& robot);
-  /// The shipped matrix for the Puma 560 (config/puma560_self_collision.yaml).
+  /// The shipped matrix for the Puma 560 (config/puma560.srdf).
   static std::string defaultPath();
-  /// Checks that every link named exists in `robot`. \throws InputError (`SOURCE: disabled[i]: unknown link`).
+  /// Checks that the file is for `robot` (its name) and that every link named exists in it.
+  /// \throws InputError (`SOURCE: disable_collisions[i]: unknown link`).
   void validate(const RobotModel& robot) const;
 };
 
