@@ -2,6 +2,7 @@
 // last and first 5 cm at every grasp and release, the arm is at rest there, the margin is kept, the motion is
 // no faster than its rest-to-rest bound; and blends that would clip the wall are caught and rounded less.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "planning_queries.h"
 #include "puma_blocks/io/solution_writer.h"
@@ -37,7 +39,12 @@ nlohmann::json solveAndRead(Fixture& f, const std::string& name) {
   f.options.timing.dt = 0.004;  // dense enough to see the straight lines
   const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
   EXPECT_TRUE(r.solved) << r.failure;
-  const std::string dir = (std::filesystem::temp_directory_path() / ("motion-quality-" + name)).string();
+  // Per test and process: ctest runs the tests of one scene side by side.
+  std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::replace(test.begin(), test.end(), '/', '_');  // a parameterised test's name ends in "/0"
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("motion-quality-" + name + "-" + test + "-" + std::to_string(::getpid())))
+                              .string();
   writeSolution(dir, *f.robot, f.scenario, f.options, r);
   std::ifstream in(dir + "/solution.json");
   std::stringstream text;

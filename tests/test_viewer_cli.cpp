@@ -99,7 +99,7 @@ TEST_F(ViewCommand, TakesRelativePathsFromTheSolutionsFolderAndLongOutputOption)
 TEST_F(ViewCommand, RejectsBadInputWithExitTwoAndNoOutput) {
   const CliRun missing = runCli("view " + quoted(dir_ / "nope.json") + " -o " + quoted(dir_ / "page.html"));
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.output.find("nope.json: cannot be read"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("nope.json: cannot be opened"), std::string::npos) << missing.output;
   EXPECT_FALSE(fs::exists(dir_ / "page.html"));
 
   expectRejected("{\"status\": ", "bad.json: is not valid JSON");

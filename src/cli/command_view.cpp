@@ -10,6 +10,7 @@
 #include "command.h"
 #include "options.h"
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/common/text_file.h"
 #include "puma_blocks/io/viewer_html.h"
 #include "puma_blocks/scenario/scenario.h"
 
@@ -19,13 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readSolution(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot be read (no such file, or not readable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string readSolution(const std::string& path) { return readTextFile(path, "no such solution file, or not readable"); }
 
 // A path the solution names: relative ones are taken from the solution file's folder.
 std::string pathFromSolution(const nlohmann::json& doc, const std::string& key, const std::string& solution_path) {

@@ -9,6 +9,7 @@
 
 #include "puma_blocks/common/data_paths.h"
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/common/text_file.h"
 #include "puma_blocks/io/atomic_file.h"
 #include "viewer_scene.h"
 #include "viewer_solution.h"
@@ -19,16 +20,10 @@ namespace {
 
 const char* const kInstallHint = "the viewer's three.js is not installed: run scripts/setup (it runs 'npm ci' in viewer/)";
 
-std::string readFile(const std::string& path, const std::string& problem_if_missing) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", problem_if_missing);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string readFile(const std::string& path, const std::string& why_missing) { return readTextFile(path, why_missing); }
 
 std::string pinnedThreeVersion(const std::string& package_json_path) {
-  const std::string text = readFile(package_json_path, "is missing from the data directory");
+  const std::string text = readFile(package_json_path, "missing from the data directory");
   try {
     return nlohmann::json::parse(text).at("dependencies").at("three").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
@@ -80,7 +75,7 @@ std::string lowercase(std::string text) {
 
 std::string appScript() {
   const std::string path = dataPath("viewer/app.js");
-  std::string text = readFile(path, "is missing from the data directory");
+  std::string text = readFile(path, "missing from the data directory");
   const std::string lower = lowercase(text);
   if (lower.find("</script") != std::string::npos || lower.find("<!--") != std::string::npos)
     throw InputError(path, "", "must not contain '</script' or '<!--' (it is inlined into a <script> element)");
@@ -136,7 +131,7 @@ std::string renderViewerHtml(const RobotModel& model, const Scenario& scenario, 
                                {"scene", viewer::sceneJson(scenario)},
                                {"solution", solution}};
   const std::string template_path = dataPath("viewer/index.html");
-  const std::string page = readFile(template_path, "is missing from the data directory");
+  const std::string page = readFile(template_path, "missing from the data directory");
   const std::string title = scenario.name.empty() ? std::string("puma-blocks") : scenario.name + " - puma-blocks";
   return fillTemplate(page, template_path,
                       {{"TITLE", escapeHtml(title)},

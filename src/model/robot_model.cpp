@@ -11,6 +11,7 @@
 
 #include "puma_blocks/common/data_paths.h"
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/common/text_file.h"
 
 namespace puma_blocks {
 
@@ -289,11 +290,7 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
 }
 
 RobotModel RobotModel::fromUrdfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot be opened (missing or unreadable URDF file)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return fromUrdfString(text.str(), path);
+  return fromUrdfString(readTextFile(path, "missing or unreadable URDF file"), path);
 }
 
 int RobotModel::linkIndex(const std::string& name) const {

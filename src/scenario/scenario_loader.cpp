@@ -10,6 +10,7 @@
 
 #include "puma_blocks/common/data_paths.h"
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/common/text_file.h"
 #include "puma_blocks/model/robot_model.h"
 #include "puma_blocks/scenario/scenario.h"
 #include "scenario_validation.h"
@@ -283,13 +284,9 @@ Scenario loadScenario(const std::string& path) {
   if (!ec && bytes > kMaxFileBytes)
     throw InputError(path, "", "is " + std::to_string(bytes) + " bytes; a scenario file is at most " +
                                    std::to_string(kMaxFileBytes) + " bytes");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the scenario file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "could not read the scenario file");
+  const std::string text = readTextFile(path, "unreadable scenario file");
   const fs::path folder = fs::path(path).parent_path();
-  return parseScenario(text.str(), path, folder.empty() ? "." : folder.string());
+  return parseScenario(text, path, folder.empty() ? "." : folder.string());
 }
 
 }  // namespace puma_blocks

@@ -8,6 +8,7 @@
 
 #include "puma_blocks/common/data_paths.h"
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/common/text_file.h"
 
 namespace puma_blocks {
 namespace {
@@ -105,11 +106,7 @@ KinematicLimits parseKinematicLimits(const std::string& yaml_text, const std::st
 }
 
 KinematicLimits loadKinematicLimits(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the limits file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseKinematicLimits(text.str(), path);
+  return parseKinematicLimits(readTextFile(path, "missing or unreadable joint limits file"), path);
 }
 
 std::string defaultLimitsPath() { return dataPath("config/puma560_limits.yaml"); }

@@ -62,9 +62,9 @@ struct SelfCollisionMatrix {
   std::vector<std::pair<std::string, std::string>> disabled;  ///< link names
   /// Where the matrix was read from ("" when built in code); names it in error messages.
   std::string source;
-  /// The robot the file is for (the SRDF's <robot name>; "" when built in code or not named).
+  /// The robot the file is for (the SRDF's `<robot name>`; "" when built in code or not named).
   std::string robot;
-  /// Reads an SRDF (MoveIt's semantic robot description): its <disable_collisions link1= link2= reason=/>
+  /// Reads an SRDF (MoveIt's semantic robot description): its `<disable_collisions link1= link2= reason=/>`
   /// elements, reason one of Adjacent, Never, Always, Default, User; the other SRDF elements are left alone.
   /// \throws InputError naming the file, the element (`disable_collisions[3]`, with its line) and what was expected.
   static SelfCollisionMatrix load(const std::string& path);

@@ -37,7 +37,7 @@ struct SelfCollisionAnalysis {
   /// The pairs with reason Adjacent, Never or Always.
   SelfCollisionMatrix matrix() const;
   /// The matrix as an SRDF for `robot_name` (what SelfCollisionMatrix::load reads, and MoveIt): one
-  /// <disable_collisions link1= link2= reason=/> a pair, reason Adjacent, Never or Always, after `header` as an
+  /// `<disable_collisions link1= link2= reason=/>` a pair, reason Adjacent, Never or Always, after `header` as an
   /// XML comment (a "--" in it is written "- -", which a comment may not hold).
   std::string toSrdf(const std::string& robot_name, const std::string& header) const;
 };

@@ -12,7 +12,8 @@ namespace puma_blocks {
 /// \brief A stand-alone motion query: endpoints and the scene (for benchmarks).
 struct MotionQuery {
   std::string name;  ///< e.g. "move3-transfer-to-place", "home"
-  JointVector from{}, to{};
+  JointVector from{};  ///< start configuration, rad
+  JointVector to{};    ///< goal configuration, rad
   WorldState world;  ///< block positions, held block and allowed contacts during the motion
 };
 
