@@ -142,6 +142,25 @@ TEST(StopTiming, KeepsTheRestToRestTimingForComparisonAndIsSlower) {
   EXPECT_NEAR(b.bound_s, s.bound_s, 1e-9) << "the same plan, the same rests";
 }
 
+// Across the wall the nearest grasps' arm must draw in round the wall's end, where the other shoulder swings over
+// it; comparing both arms shortens the motion on the scattered seed scene (by ~10 % over these seeds).
+TEST(CompareArms, KeepsTheFasterArmAndStaysSound) {
+  double nearest = 0.0, compared = 0.0;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    Fixture f = load("seed-3-scattered");
+    f.options.plan.seed = seed;
+    const TaskResult a = solveTask(f.robot, f.scenario, f.matrix, f.options);
+    f.options.compare_arms = true;
+    const TaskResult b = solveTask(f.robot, f.scenario, f.matrix, f.options);
+    ASSERT_TRUE(a.solved && b.solved) << a.failure << b.failure;
+    test::expectTrajectorySound(f, b);
+    EXPECT_EQ(b.moves.size(), a.moves.size());
+    nearest += a.duration_s;
+    compared += b.duration_s;
+  }
+  EXPECT_LT(compared, 0.95 * nearest);
+}
+
 TEST(PlannerOnly, PlansEveryTransferWithTheNamedPlanner) {
   Fixture f = load("seed-3-scattered");
   const TaskResult shortcut = solveTask(f.robot, f.scenario, f.matrix, f.options);

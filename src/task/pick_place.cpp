@@ -8,6 +8,7 @@
 
 #include "puma_blocks/planning/seed_sequence.h"
 #include "puma_blocks/task/grasp_candidates.h"
+#include "puma_blocks/trajectory/time_parameterization.h"
 
 namespace puma_blocks {
 
@@ -156,6 +157,25 @@ class GraspSearch {
     times_.grasps_s += secondsSince(t0);
   }
 
+  /// The first free grasp, in the candidates' order, whose arm (shoulder and elbow) differs from `than`'s, or null:
+  /// the nearest grasps are all one arm, turned about the block, and another arm may go round the wall faster.
+  const CheckedGrasp* otherArm(const CheckedGrasp& than) {
+    const Clock::time_point t0 = Clock::now();
+    const int arm = armOf(than.grasp);
+    const CheckedGrasp* found = nullptr;
+    for (const TopDownGrasp& g : candidates_) {
+      if (armOf(g) == arm) continue;
+      if (std::optional<ToolLine> line = checkedLine(g)) {
+        other_.push_back(CheckedGrasp{g, *line});
+        found = &other_.back();
+        break;
+      }
+    }
+    times_.tool_lines_s += secondsSince(t0);
+    times_.grasps_s += secondsSince(t0);
+    return found;
+  }
+
   /// Whether inverse kinematics found any pose at all: a failure then says the spot is blocked, not out of reach.
   bool reachable() const { return !candidates_.empty(); }
 
@@ -188,7 +208,67 @@ class GraspSearch {
   std::vector<TopDownGrasp> candidates_;
   std::size_t next_ = 0;
   std::deque<CheckedGrasp> found_;  // a deque: at() hands out pointers that later calls must not move
+  std::deque<CheckedGrasp> other_;  // otherArm's, likewise
+
+  static int armOf(const TopDownGrasp& g) { return g.branch.index() & 3; }
 };
+
+// A pick and a place with the transfers to them.
+struct ArmChoice {
+  const CheckedGrasp* pick;
+  PlannedMotion to_pick;
+  const CheckedGrasp* place;
+  PlannedMotion carry;
+  double seconds;  // the two transfers timed alone, rest to rest
+};
+
+double restToRestSeconds(const PlannedMotion& m, const TaskOptions& o) {
+  std::vector<PathSegment> segments = m.segments;
+  segments.back().rest_at_end = true;
+  TimingOptions timing = o.timing;
+  timing.dt = std::max(timing.dt, 0.1);  // only the duration is read
+  return timeParameterize(segments, o.limits, timing).duration();
+}
+
+// TaskOptions::compare_arms: up to three more transfers a move, the fastest pair kept (the first found wins ties).
+ArmChoice fasterArms(TaskContext& c, const WorldState& world, const WorldState& held, const JointVector& q,
+                     ArmChoice first, GraspSearch& picks, GraspSearch& places, const MoveSpec& move,
+                     const std::vector<int>& pick_zone, MovePlan& plan) {
+  const CheckedGrasp* other_pick = picks.otherArm(*first.pick);
+  const CheckedGrasp* other_place = places.otherArm(*first.place);
+  if (!other_pick && !other_place) return first;
+  first.seconds = restToRestSeconds(first.to_pick, *c.options) + restToRestSeconds(first.carry, *c.options);
+  ArmChoice best = std::move(first);
+  const CheckedGrasp* first_pick = best.pick;
+  const CheckedGrasp* first_place = best.place;
+  for (const CheckedGrasp* pick : {first_pick, other_pick}) {
+    if (!pick) continue;
+    bool ok = true;
+    PlannedMotion to_pick;
+    double to_pick_s = 0.0;
+    if (pick != first_pick) {
+      to_pick = planTransfer(c, world, q, pick->grasp.q_above, "transfer-to-pick", move.index, ok, pick_zone);
+      plan.planning_s += to_pick.record.planning_time_s;
+      if (!ok) continue;
+      to_pick_s = restToRestSeconds(to_pick, *c.options);
+    }
+    for (const CheckedGrasp* place : {first_place, other_place}) {
+      if (!place || (pick == first_pick && place == first_place)) continue;
+      PlannedMotion carry =
+          planTransfer(c, held, pick->grasp.q_above, place->grasp.q_above, "transfer-to-place", move.index, ok, {});
+      plan.planning_s += carry.record.planning_time_s;
+      if (!ok) continue;
+      const PlannedMotion& reach = pick == first_pick ? best.to_pick : to_pick;
+      const double seconds = (pick == first_pick ? restToRestSeconds(reach, *c.options) : to_pick_s) +
+                             restToRestSeconds(carry, *c.options);
+      if (seconds < best.seconds - 1e-9) {
+        PlannedMotion reach_copy = reach;
+        best = ArmChoice{pick, std::move(reach_copy), place, std::move(carry), seconds};
+      }
+    }
+  }
+  return best;
+}
 
 }  // namespace
 
@@ -323,13 +403,15 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
                         toolMotion(c.robot, pick.line.reversed(), lift_scene, "lift", move.index, *c.options), carry};
         continue;
       }
-      plan.motions = {to_pick,
-                      toolMotion(c.robot, pick.line, descend_scene, "descend", move.index, *c.options),
-                      toolMotion(c.robot, pick.line.reversed(), lift_scene, "lift", move.index, *c.options),
-                      carry,
-                      toolMotion(c.robot, place.line, lower_scene, "lower", move.index, *c.options),
-                      toolMotion(c.robot, place.line.reversed(), retreat_scene, "retreat", move.index, *c.options)};
-      plan.q_end = place.grasp.q_above;
+      ArmChoice best{&pick, std::move(to_pick), &place, std::move(carry), 0.0};
+      if (c.options->compare_arms) best = fasterArms(c, world, held, q, std::move(best), picks, *places, move, pick_zone, plan);
+      plan.motions = {std::move(best.to_pick),
+                      toolMotion(c.robot, best.pick->line, descend_scene, "descend", move.index, *c.options),
+                      toolMotion(c.robot, best.pick->line.reversed(), lift_scene, "lift", move.index, *c.options),
+                      std::move(best.carry),
+                      toolMotion(c.robot, best.place->line, lower_scene, "lower", move.index, *c.options),
+                      toolMotion(c.robot, best.place->line.reversed(), retreat_scene, "retreat", move.index, *c.options)};
+      plan.q_end = best.place->grasp.q_above;
       plan.ok = true;
       return plan;
     }

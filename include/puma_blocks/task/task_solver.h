@@ -41,6 +41,11 @@ struct TaskOptions {
   double approach_height = 0.08;     ///< m: pre-grasp / pre-place tool height above the block centre
   int yaw_count = 12;                ///< grasp yaws tried over a full turn
   int max_candidates = 4;            ///< pick and place grasps tried per move when a transfer cannot be planned
+  /// Also plan each move's transfers for the first free grasp of the other arm (shoulder and elbow) at the pick,
+  /// at the place and at both, and keep the pair whose transfers, timed alone, take least time. The nearest grasps
+  /// are one arm turned about the block; round the wall the other arm is often faster. Off by default: the choice
+  /// is per move, and on the seed's five-block scene it costs later moves more than it saves (benchmarks/README.md).
+  bool compare_arms = false;
   bool return_home = true;           ///< end with a transfer back to the start configuration
   KinematicLimits limits;            ///< joint velocity / acceleration limits for timing
   TimingOptions timing = taskTiming();  ///< sampling period, blending
