@@ -169,12 +169,13 @@ TEST(PlannerOnly, PlansEveryTransferWithTheNamedPlanner) {
   ASSERT_TRUE(shortcut.solved && planned.solved) << shortcut.failure << planned.failure;
   int others = 0;
   for (const MoveRecord& m : shortcut.moves)
-    for (const MotionRecord& x : m.motions) others += x.method == "direct" || x.method == "via-point";
+    for (const MotionRecord& x : m.motions)
+      others += x.method == MotionMethod::Direct || x.method == MotionMethod::ViaPoint;
   EXPECT_GT(others, 0) << "the default tries the straight motion and via points first";
   for (const MoveRecord& m : planned.moves)
     for (const MotionRecord& x : m.motions) {
-      if (x.planner != "tool-line") {
-        EXPECT_EQ(x.method, "planner") << m.index << " " << x.kind;
+      if (!isToolLine(x.kind)) {
+        EXPECT_EQ(x.method, MotionMethod::Planner) << m.index << " " << toString(x.kind);
       }
     }
 }

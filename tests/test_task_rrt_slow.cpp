@@ -18,8 +18,8 @@ void expectRrtSolves(const char* scene) {
   EXPECT_EQ(static_cast<int>(r.moves.size()), r.lower_bound);
   for (const MoveRecord& m : r.moves) {
     for (const MotionRecord& motion : m.motions) {
-      if (motion.kind.rfind("transfer", 0) != 0) continue;
-      EXPECT_EQ(motion.planner, "rrt") << motion.kind;
+      if (motion.kind != MotionKind::TransferToPick && motion.kind != MotionKind::TransferToPlace) continue;
+      EXPECT_EQ(motion.planner, "rrt") << toString(motion.kind);
     }
   }
   test::expectTowerBuilt(f, r);

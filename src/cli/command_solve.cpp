@@ -32,7 +32,7 @@ void printMoves(const TaskResult& r, const TaskOptions& o) {
     for (const MotionRecord& x : m.motions) {
       joint += x.joint_length;
       tool += x.tool_length;
-      if (x.planner != "tool-line") clearance = std::min(clearance, x.min_clearance);
+      if (!isToolLine(x.kind)) clearance = std::min(clearance, x.min_clearance);
     }
     std::printf("%3d  %-8s  (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %-8s %7.2f %10.3f %7.3f %9.2f %8.2f %6.2f %8.2f %6.2f %9.1f\n",
                 m.index + 1, m.block.c_str(), m.from.x(), m.from.y(), m.from.z(), m.to.x(), m.to.y(), m.to.z(),

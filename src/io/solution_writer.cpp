@@ -19,11 +19,13 @@ using Json = nlohmann::ordered_json;
 Json point(const Eigen::Vector3d& p) { return Json::array({p.x(), p.y(), p.z()}); }
 
 Json motionJson(const MotionRecord& m) {
-  Json j = {{"kind", m.kind},           {"planner", m.planner},         {"status", m.status},
+  // Tool lines are written with the planner "tool-line" and no method, as before the kinds were typed.
+  const bool line = m.method == MotionMethod::ToolLine;
+  Json j = {{"kind", toString(m.kind)}, {"planner", line ? toString(m.method) : m.planner}, {"status", m.status},
             {"planning_time_s", m.planning_time_s}, {"path_length", m.path_length}, {"t_start", m.t_start},
             {"t_end", m.t_end},     {"joint_length_rad", m.joint_length}, {"tool_length_m", m.tool_length},
             {"min_clearance_m", m.min_clearance}};
-  if (!m.method.empty()) j["method"] = m.method;
+  if (!line) j["method"] = toString(m.method);
   if (!m.message.empty()) j["message"] = m.message;
   return j;
 }

@@ -112,18 +112,18 @@ std::vector<PathSegment> toolChords(const ToolLine& line, bool grasp_at_end, con
 }
 
 PlannedMotion toolMotion(const std::shared_ptr<const RobotModel>& robot, const ToolLine& line,
-                         std::shared_ptr<const CollisionChecker> checker, const std::string& kind, int move,
+                         std::shared_ptr<const CollisionChecker> checker, MotionKind kind, int move,
                          const TaskOptions& options) {
   PlannedMotion m;
   m.record.kind = kind;
-  m.record.planner = "tool-line";
+  m.record.method = MotionMethod::ToolLine;
   m.record.status = "valid";
   m.record.path_length = jointDistance(line.qFrom(), line.qTo());
-  const bool grasp_at_end = kind == "descend" || kind == "lower";
+  const bool grasp_at_end = endsAtGrasp(kind);
   if (options.timing.blend)
-    m.segments = toolChords(line, grasp_at_end, options, kind, move);
+    m.segments = toolChords(line, grasp_at_end, options, toString(kind), move);
   else
-    m.segments.push_back(lineSegment(robot, line, kind, move));
+    m.segments.push_back(lineSegment(robot, line, toString(kind), move));
   m.checker = std::move(checker);
   m.waypoints = {line.qFrom(), line.qTo()};
   const double length = line.length(), zone = std::min(options.straight_height, length);
@@ -247,7 +247,7 @@ ArmChoice fasterArms(TaskContext& c, const WorldState& world, const WorldState& 
     PlannedMotion to_pick;
     double to_pick_s = 0.0;
     if (pick != first_pick) {
-      to_pick = planTransfer(c, world, q, pick->grasp.q_above, "transfer-to-pick", move.index, ok, pick_zone);
+      to_pick = planTransfer(c, world, q, pick->grasp.q_above, MotionKind::TransferToPick, move.index, ok, pick_zone);
       plan.planning_s += to_pick.record.planning_time_s;
       if (!ok) continue;
       to_pick_s = restToRestSeconds(to_pick, *c.options);
@@ -255,7 +255,7 @@ ArmChoice fasterArms(TaskContext& c, const WorldState& world, const WorldState& 
     for (const CheckedGrasp* place : {first_place, other_place}) {
       if (!place || (pick == first_pick && place == first_place)) continue;
       PlannedMotion carry =
-          planTransfer(c, held, pick->grasp.q_above, place->grasp.q_above, "transfer-to-place", move.index, ok, {});
+          planTransfer(c, held, pick->grasp.q_above, place->grasp.q_above, MotionKind::TransferToPlace, move.index, ok, {});
       plan.planning_s += carry.record.planning_time_s;
       if (!ok) continue;
       const PlannedMotion& reach = pick == first_pick ? best.to_pick : to_pick;
@@ -285,7 +285,7 @@ ObjectId supportOf(const Scenario& scenario, const WorldState& world, int block)
 }
 
 PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const JointVector& q,
-                           const JointVector& goal, const std::string& kind, int move, bool& ok,
+                           const JointVector& goal, MotionKind kind, int move, bool& ok,
                            const std::vector<int>& grasp_zone) {
   PlannedMotion m;
   const double margin = context.margin;
@@ -315,15 +315,15 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   m.record.planning_time_s = r.planning_time + r.simplify_time;  // the search and the shortening
   m.record.path_length = r.path_length;
   m.record.message = r.message;
-  m.record.method = r.method == PlanResult::Method::Direct     ? "direct"
-                    : r.method == PlanResult::Method::ViaPoint ? "via-point"
-                                                               : "planner";
+  m.record.method = r.method == PlanResult::Method::Direct     ? MotionMethod::Direct
+                    : r.method == PlanResult::Method::ViaPoint ? MotionMethod::ViaPoint
+                                                               : MotionMethod::Planner;
   if (!ok && context.margin > 0.0)
     m.record.message += " (keeping a " + formatMillimetres(context.margin) + " margin)";
   if (ok) {
-    m.segments = polylineSegments(r.waypoints, kind, move);
+    m.segments = polylineSegments(r.waypoints, toString(kind), move);
     // Blended, a transfer runs on into the tool line that follows it; only the return home ends at rest.
-    if (context.options->timing.blend && kind != "home") m.segments.back().rest_at_end = false;
+    if (context.options->timing.blend && kind != MotionKind::Home) m.segments.back().rest_at_end = false;
     m.waypoints = r.waypoints;
   }
   return m;
@@ -383,7 +383,7 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
     const CheckedGrasp& pick = *next_pick;
     bool ok = false;
     PlannedMotion to_pick =
-        planTransfer(c, world, q, pick.grasp.q_above, "transfer-to-pick", move.index, ok, pick_zone);
+        planTransfer(c, world, q, pick.grasp.q_above, MotionKind::TransferToPick, move.index, ok, pick_zone);
     plan.planning_s += to_pick.record.planning_time_s;
     if (!ok) {
       last_failure = "transfer to the pre-grasp of '" + name + "': " + to_pick.record.planner + " " +
@@ -393,24 +393,24 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
     }
     for (std::size_t k = 0; const CheckedGrasp* next_place = places->at(k); ++k) {
       const CheckedGrasp& place = *next_place;
-      PlannedMotion carry = planTransfer(c, held, pick.grasp.q_above, place.grasp.q_above, "transfer-to-place",
+      PlannedMotion carry = planTransfer(c, held, pick.grasp.q_above, place.grasp.q_above, MotionKind::TransferToPlace,
                                          move.index, ok, {});
       plan.planning_s += carry.record.planning_time_s;
       if (!ok) {
         last_failure = "transfer of '" + name + "' to its pre-place pose: " + carry.record.planner + " " +
                        carry.record.status + " (" + carry.record.message + ")";
-        plan.motions = {to_pick, toolMotion(c.robot, pick.line, descend_scene, "descend", move.index, *c.options),
-                        toolMotion(c.robot, pick.line.reversed(), lift_scene, "lift", move.index, *c.options), carry};
+        plan.motions = {to_pick, toolMotion(c.robot, pick.line, descend_scene, MotionKind::Descend, move.index, *c.options),
+                        toolMotion(c.robot, pick.line.reversed(), lift_scene, MotionKind::Lift, move.index, *c.options), carry};
         continue;
       }
       ArmChoice best{&pick, std::move(to_pick), &place, std::move(carry), 0.0};
       if (c.options->compare_arms) best = fasterArms(c, world, held, q, std::move(best), picks, *places, move, pick_zone, plan);
       plan.motions = {std::move(best.to_pick),
-                      toolMotion(c.robot, best.pick->line, descend_scene, "descend", move.index, *c.options),
-                      toolMotion(c.robot, best.pick->line.reversed(), lift_scene, "lift", move.index, *c.options),
+                      toolMotion(c.robot, best.pick->line, descend_scene, MotionKind::Descend, move.index, *c.options),
+                      toolMotion(c.robot, best.pick->line.reversed(), lift_scene, MotionKind::Lift, move.index, *c.options),
                       std::move(best.carry),
-                      toolMotion(c.robot, best.place->line, lower_scene, "lower", move.index, *c.options),
-                      toolMotion(c.robot, best.place->line.reversed(), retreat_scene, "retreat", move.index, *c.options)};
+                      toolMotion(c.robot, best.place->line, lower_scene, MotionKind::Lower, move.index, *c.options),
+                      toolMotion(c.robot, best.place->line.reversed(), retreat_scene, MotionKind::Retreat, move.index, *c.options)};
       plan.q_end = best.place->grasp.q_above;
       plan.ok = true;
       return plan;

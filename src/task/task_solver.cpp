@@ -183,8 +183,9 @@ Landing TaskRun::landing(const Move& move, const BlocksState& state) const {
 
 void TaskRun::record(int move_index, std::vector<PlannedMotion> motions) {
   for (PlannedMotion& m : motions) {
-    if (m.record.planner != "tool-line" && !m.waypoints.empty()) {
-      const std::string name = move_index < 0 ? m.record.kind : "move" + std::to_string(move_index + 1) + "-" + m.record.kind;
+    if (!isToolLine(m.record.kind) && !m.waypoints.empty()) {
+      const std::string kind = toString(m.record.kind);
+      const std::string name = move_index < 0 ? kind : "move" + std::to_string(move_index + 1) + "-" + kind;
       result_.transfers.push_back(MotionQuery{name, m.waypoints.front(), m.waypoints.back(), m.checker->world()});
     }
     motions_.push_back(std::move(m));
@@ -303,7 +304,7 @@ TaskResult TaskRun::run() {
     PlannedMotion home;
     for (double margin : {options_.margin, 0.5 * options_.margin, 0.0}) {
       context_.margin = margin;
-      home = planTransfer(context_, world_, q, startConfiguration(), "home", -1, home_ok, zone);
+      home = planTransfer(context_, world_, q, startConfiguration(), MotionKind::Home, -1, home_ok, zone);
       result_.timing.planning_s += home.record.planning_time_s;
       result_.home_margin = margin;
       if (home_ok || options_.strict_margin || options_.margin == 0.0) break;
@@ -391,10 +392,10 @@ void TaskRun::assignTimes(const std::vector<std::pair<int, int>>& ranges) {
     if (r == 0) rec.t_start = a;
     rec.t_end = b;
     ++r;
-    const std::string& kind = motions_[i].record.kind;
-    const Eigen::Vector3d at = kind == "descend" ? rec.from : rec.to;
-    if (kind == "descend") result_.events.push_back(TaskEvent{b, "attach", rec.block, at});
-    if (kind == "lower") result_.events.push_back(TaskEvent{b, "detach", rec.block, at});
+    const MotionKind kind = motions_[i].record.kind;
+    const Eigen::Vector3d at = kind == MotionKind::Descend ? rec.from : rec.to;
+    if (kind == MotionKind::Descend) result_.events.push_back(TaskEvent{b, "attach", rec.block, at});
+    if (kind == MotionKind::Lower) result_.events.push_back(TaskEvent{b, "detach", rec.block, at});
   }
 }
 
@@ -403,7 +404,7 @@ void TaskRun::reportCheckFailure(std::size_t motion, double t, const JointVector
   const PlannedMotion& m = motions_[motion];
   std::ostringstream why;
   why.precision(3);
-  why << std::fixed << "final re-check of the timed trajectory: " << m.record.kind << " at t = " << t
+  why << std::fixed << "final re-check of the timed trajectory: " << toString(m.record.kind) << " at t = " << t
       << " s collides:";
   for (const CollisionPair& p : m.checker->report(q).pairs) why << " " << p.first << "-" << p.second;
   result_.failure = why.str();
@@ -467,10 +468,10 @@ void TaskRun::measureMotions() {
     // Clearance from the scene as it is (the checker's padding is the margin, added back).
     const auto [a, b] = sampleCover(trajectory, rec.t_start, rec.t_end);
     const CollisionChecker& scene = m.clearance_checker ? *m.clearance_checker : *m.checker;
-    const int samples = rec.planner == "tool-line" ? kToolLineClearanceSamples : kTransferClearanceSamples;
+    const int samples = isToolLine(rec.kind) ? kToolLineClearanceSamples : kTransferClearanceSamples;
     rec.min_clearance = sampledClearance(scene, trajectory, a, b, samples,
                                          std::numeric_limits<double>::infinity());
-    if (rec.planner != "tool-line") min_clearance = std::min(min_clearance, rec.min_clearance);
+    if (!isToolLine(rec.kind)) min_clearance = std::min(min_clearance, rec.min_clearance);
     if (motion_move_[i] >= 0) {
       MoveRecord& move = result_.moves[static_cast<std::size_t>(motion_move_[i])];
       move.motions[record_index[motion_move_[i]]++] = rec;
@@ -492,10 +493,10 @@ void TaskRun::measureDurations() {
   result_.bound_s = result_.zone_bound_s = 0.0;
   for (std::size_t i = 0; i < motions_.size(); ++i) {
     const PlannedMotion& m = motions_[i];
-    const std::string& kind = m.record.kind;
-    if (kind == "descend") grasp_arrive = m.zone;
-    if (kind == "lift") grasp_leave = m.zone;
-    if (kind != "lower") continue;
+    const MotionKind kind = m.record.kind;
+    if (kind == MotionKind::Descend) grasp_arrive = m.zone;
+    if (kind == MotionKind::Lift) grasp_leave = m.zone;
+    if (kind != MotionKind::Lower) continue;
     const std::vector<JointVector>& release_arrive = m.zone;
     const double bound = restToRestBound(leave.front(), grasp_arrive.front(), limits) +
                          restToRestBound(grasp_leave.front(), release_arrive.front(), limits);
@@ -510,7 +511,7 @@ void TaskRun::measureDurations() {
     result_.bound_s += bound;
     result_.zone_bound_s += zoned;
     t_rest = m.record.t_end;
-    leave = i + 1 < motions_.size() && motions_[i + 1].record.kind == "retreat" ? motions_[i + 1].zone
+    leave = i + 1 < motions_.size() && motions_[i + 1].record.kind == MotionKind::Retreat ? motions_[i + 1].zone
                                                                                  : release_arrive;
   }
   const std::vector<JointVector> end{trajectory.points.back().q};

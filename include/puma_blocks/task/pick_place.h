@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "puma_blocks/collision/collision_checker.h"
-#include "puma_blocks/task/task_solver.h"
+#include "puma_blocks/scenario/scenario.h"
+#include "puma_blocks/task/motion_record.h"
+#include "puma_blocks/task/task_options.h"
 #include "puma_blocks/trajectory/path_segment.h"
 
 namespace puma_blocks {
@@ -74,7 +76,7 @@ MovePlan planPickPlace(TaskContext& context, const WorldState& world, const Join
 /// \brief A planned transfer (no grasp change) from q to goal on `world`, keeping TaskContext::margin from
 /// everything but the blocks in `grasp_zone` (the ones it starts or ends above). Also used for the return home.
 PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const JointVector& q,
-                           const JointVector& goal, const std::string& kind, int move, bool& ok,
+                           const JointVector& goal, MotionKind kind, int move, bool& ok,
                            const std::vector<int>& grasp_zone);
 
 }  // namespace puma_blocks
