@@ -493,7 +493,7 @@ TEST(CollisionChecker, IsMovable) {
   CollisionChecker a = sceneChecker();
   CollisionChecker b = std::move(a);
   EXPECT_TRUE(b.isValid(degrees(0, 90, -90, 0, 0, 0)));
-  EXPECT_EQ(b.scenario().blocks.size(), 5u);
+  EXPECT_EQ(b.scene().block_names.size(), 5u);
   EXPECT_TRUE(b.basePose().translation().isApprox(Eigen::Vector3d(0, 0, 0.371)));
 }
 

@@ -182,7 +182,7 @@ Geometry toGeometry(const Primitive& p, const Pose& pose) {
 
 struct CollisionChecker::Impl {
   std::shared_ptr<const RobotModel> robot;
-  Scenario scenario;
+  SceneGeometry scene;
   WorldState world;
   Pose base = Pose::Identity();
   double padding = 0.0;       // world objects
@@ -310,15 +310,16 @@ struct CollisionChecker::Impl {
 
 void CollisionChecker::Impl::build(const SelfCollisionMatrix& matrix) {
   matrix.validate(*robot);
-  if (world.block_positions.size() != scenario.blocks.size())
+  const std::size_t blocks = scene.block_names.size();
+  if (world.block_positions.size() != blocks)
     throw InputError("WorldState", "block_positions",
                      "has " + std::to_string(world.block_positions.size()) + " entries; the scenario has " +
-                         std::to_string(scenario.blocks.size()) + " blocks");
-  if (world.held_block < -1 || world.held_block >= static_cast<int>(scenario.blocks.size()))
+                         std::to_string(blocks) + " blocks");
+  if (world.held_block < -1 || world.held_block >= static_cast<int>(blocks))
     throw InputError("WorldState", "held_block",
                      "is " + std::to_string(world.held_block) + "; expected -1 or a block index below " +
-                         std::to_string(scenario.blocks.size()));
-  base = scenario.basePose();
+                         std::to_string(blocks));
+  base = scene.base;
   addMovingShapes();
   for (const MovingShape& m : moving) frame_count = std::max(frame_count, static_cast<std::size_t>(m.frame) + 1);
   addWorldShapes();
@@ -347,9 +348,9 @@ void CollisionChecker::Impl::addMovingShapes() {
   if (world.held_block >= 0) {
     MovingShape m;
     m.id = ObjectId{ObjectId::Kind::HeldBlock, world.held_block};
-    m.name = "held:" + scenario.blocks[static_cast<std::size_t>(world.held_block)].name;
+    m.name = "held:" + scene.block_names[static_cast<std::size_t>(world.held_block)];
     m.link = robot->toolLink();
-    m.primitive = Primitive{Geometry::Type::Cylinder, Eigen::Vector3d(scenario.block_radius, scenario.block_height, 0)};
+    m.primitive = Primitive{Geometry::Type::Cylinder, Eigen::Vector3d(scene.block_radius, scene.block_height, 0)};
     setFrame(*robot, m.link, world.held_in_tool, m);
     m.radius = collision_detail::boundingRadius(m.primitive);
     m.padded = collision_detail::inflated(m.primitive, self_padding);
@@ -381,20 +382,20 @@ void CollisionChecker::Impl::addWorldShapes() {
     world_bounds.push_back({w.pose.translation(), w.pose.linear().cwiseAbs() * halfExtent(w.padded)});
   };
   // A scenario built without a table leaves its box empty.
-  if ((scenario.table.size.array() > 0.0).all())
-    add(ObjectId{ObjectId::Kind::Table, 0}, "table", Primitive{Geometry::Type::Box, scenario.table.size},
-        translation(scenario.table.center));
-  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
-    const Obstacle& o = scenario.obstacles[i];
+  if ((scene.table.size.array() > 0.0).all())
+    add(ObjectId{ObjectId::Kind::Table, 0}, "table", Primitive{Geometry::Type::Box, scene.table.size},
+        translation(scene.table.center));
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    const Obstacle& o = scene.obstacles[i];
     const Primitive p = o.shape == Obstacle::Shape::Box
                             ? Primitive{Geometry::Type::Box, o.size}
                             : Primitive{Geometry::Type::Cylinder, Eigen::Vector3d(o.radius, o.height, 0.0)};
     add(ObjectId{ObjectId::Kind::Obstacle, static_cast<int>(i)}, o.name, p, translation(o.center));
   }
-  const Primitive block{Geometry::Type::Cylinder, Eigen::Vector3d(scenario.block_radius, scenario.block_height, 0.0)};
-  for (std::size_t i = 0; i < scenario.blocks.size(); ++i) {
+  const Primitive block{Geometry::Type::Cylinder, Eigen::Vector3d(scene.block_radius, scene.block_height, 0.0)};
+  for (std::size_t i = 0; i < scene.block_names.size(); ++i) {
     if (static_cast<int>(i) == world.held_block) continue;
-    add(ObjectId{ObjectId::Kind::Block, static_cast<int>(i)}, "block:" + scenario.blocks[i].name, block,
+    add(ObjectId{ObjectId::Kind::Block, static_cast<int>(i)}, "block:" + scene.block_names[i], block,
         translation(world.block_positions[i]));
   }
 }
@@ -625,11 +626,27 @@ double CollisionChecker::Impl::nearestWorld(Scratch& s, std::string* robot_name,
   return best;
 }
 
-CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, const Scenario& scenario,
-                                   const WorldState& world, const SelfCollisionMatrix& self_collision)
-    : CollisionChecker(std::move(robot), scenario, world, self_collision, CollisionOptions{}) {}
+SceneGeometry SceneGeometry::of(const Scenario& scenario) {
+  SceneGeometry g;
+  g.base = scenario.basePose();
+  g.table = scenario.table;
+  g.obstacles = scenario.obstacles;
+  g.block_radius = scenario.block_radius;
+  g.block_height = scenario.block_height;
+  for (const Block& b : scenario.blocks) g.block_names.push_back(b.name);
+  return g;
+}
 
 CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, const Scenario& scenario,
+                                   const WorldState& world, const SelfCollisionMatrix& self_collision)
+    : CollisionChecker(std::move(robot), SceneGeometry::of(scenario), world, self_collision, CollisionOptions{}) {}
+
+CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, const Scenario& scenario,
+                                   const WorldState& world, const SelfCollisionMatrix& self_collision,
+                                   const CollisionOptions& options)
+    : CollisionChecker(std::move(robot), SceneGeometry::of(scenario), world, self_collision, options) {}
+
+CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, SceneGeometry scene,
                                    const WorldState& world, const SelfCollisionMatrix& self_collision,
                                    const CollisionOptions& options)
     : impl_(std::make_unique<Impl>()) {
@@ -647,7 +664,7 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, cons
   if (!std::isfinite(impl_->self_padding))
     throw InputError("CollisionOptions", "self_padding", "expected a finite distance (metres; negative: padding)");
   impl_->robot = std::move(robot);
-  impl_->scenario = scenario;
+  impl_->scene = std::move(scene);
   impl_->world = world;
   impl_->build(self_collision);
 }
@@ -791,7 +808,7 @@ std::vector<PrimitivePair> CollisionChecker::narrowPhasePairs(const JointVector&
 
 const std::array<double, kDof>& CollisionChecker::jointReach() const { return impl_->reach; }
 const RobotModel& CollisionChecker::robot() const { return *impl_->robot; }
-const Scenario& CollisionChecker::scenario() const { return impl_->scenario; }
+const SceneGeometry& CollisionChecker::scene() const { return impl_->scene; }
 const WorldState& CollisionChecker::world() const { return impl_->world; }
 double CollisionChecker::padding() const { return impl_->padding; }
 const Pose& CollisionChecker::basePose() const { return impl_->base; }

@@ -44,7 +44,7 @@ std::shared_ptr<const CollisionChecker> makeChecker(const TaskContext& c, const 
   options.padding = padding;
   options.self_padding = self_padding;
   for (int b : near_blocks) options.object_padding.push_back({ObjectId{ObjectId::Kind::Block, b}, near_padding});
-  return std::make_shared<const CollisionChecker>(c.robot, *c.scenario, world, *c.self_collision, options);
+  return std::make_shared<const CollisionChecker>(c.robot, c.scene, world, *c.self_collision, options);
 }
 
 WorldState withFingerContacts(const TaskContext& c, WorldState world, int block) {

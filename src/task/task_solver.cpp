@@ -91,6 +91,7 @@ class TaskRun {
       : scenario_(scenario), options_(options), world_(WorldState::initial(scenario)) {
     context_.robot = std::move(robot);
     context_.scenario = &scenario_;
+    context_.scene = SceneGeometry::of(scenario_);
     context_.self_collision = &matrix;
     context_.options = &options_;
     context_.margin = options_.margin;

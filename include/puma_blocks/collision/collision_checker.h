@@ -99,15 +99,34 @@ struct CollisionOptions {
   double self_padding = -1.0;
 };
 
+/// \brief What the checker needs of a scene: where the arm stands, and the shapes of the table, the obstacles and
+/// the blocks (where the blocks are is the WorldState's). Nothing of the task (goal, planning settings, queries).
+struct SceneGeometry {
+  Pose base = Pose::Identity();  ///< the arm's base frame in the world (Scenario::basePose)
+  Box table;                     ///< the table top; a zero size: no table
+  std::vector<Obstacle> obstacles;               ///< fixed obstacles, world frame
+  double block_radius = 0.0;                      ///< m, every block alike (upright cylinders)
+  double block_height = 0.0;                      ///< m
+  std::vector<std::string> block_names;           ///< indexed like WorldState::block_positions
+
+  /// The geometry of `scenario`.
+  static SceneGeometry of(const Scenario& scenario);
+};
+
 /// \brief Collision checker for one scene and one WorldState. Immutable after construction.
 ///
 /// Thread safety: all const member functions may be called concurrently from several threads
 /// (per-call scratch lives on the stack). isValid() performs no heap allocation.
 class CollisionChecker {
  public:
+  /// \throws InputError when `world` does not fit `scene` (block count, held block) or options are out of range
+  /// (a negative or non-finite padding).
+  CollisionChecker(std::shared_ptr<const RobotModel> robot, SceneGeometry scene, const WorldState& world,
+                   const SelfCollisionMatrix& self_collision, const CollisionOptions& options = {});
+  /// The same on the geometry of `scenario` (SceneGeometry::of).
   CollisionChecker(std::shared_ptr<const RobotModel> robot, const Scenario& scenario, const WorldState& world,
                    const SelfCollisionMatrix& self_collision);
-  /// As above, with options (padding). \throws InputError when options.padding is negative or not finite.
+  /// As above, with options (padding).
   CollisionChecker(std::shared_ptr<const RobotModel> robot, const Scenario& scenario, const WorldState& world,
                    const SelfCollisionMatrix& self_collision, const CollisionOptions& options);
   ~CollisionChecker();
@@ -159,7 +178,7 @@ class CollisionChecker {
   const std::array<double, kDof>& jointReach() const;
 
   const RobotModel& robot() const;
-  const Scenario& scenario() const;
+  const SceneGeometry& scene() const;
   const WorldState& world() const;
   /// The padding this checker tests with, metres.
   double padding() const;

@@ -19,6 +19,7 @@ namespace puma_blocks {
 struct TaskContext {
   std::shared_ptr<const RobotModel> robot;
   const Scenario* scenario = nullptr;
+  SceneGeometry scene;  ///< the scenario's geometry, which every collision scene of the solve shares
   const SelfCollisionMatrix* self_collision = nullptr;
   const TaskOptions* options = nullptr;
   Pose base = Pose::Identity();
