@@ -1,0 +1,157 @@
+// The checker's conservative distance bounds: how far the arm may move, from a configuration, before any of its
+// shapes (or the held block) could touch the scene or each other. The cover balls they read are built here too.
+
+#include "checker_impl.h"
+
+#include <limits>
+
+namespace puma_blocks {
+
+void CollisionChecker::Impl::addCoverBalls() {
+  for (MovingShape& m : moving) {
+    m.ball_begin = static_cast<std::uint16_t>(balls.size());
+    for (const collision_detail::CoverBall& b : collision_detail::ballCover(m.primitive, self_padding)) {
+      const double offset = b.centre.norm();  // from the shape's centre
+      m.cover = std::max(m.cover, offset + b.radius);
+      m.padded_cover = std::max(m.padded_cover, offset + b.padded_radius);
+      balls.push_back(MovingBall{m.origin * b.centre, b.radius, b.padded_radius});
+    }
+    m.ball_end = static_cast<std::uint16_t>(balls.size());
+    m.joints = collision_detail::movingJoints(*robot, m.frame);
+    m.reach = collision_detail::reachBounds(*robot, {collision_detail::RobotShape{m.frame, m.primitive, m.origin, m.radius}});
+  }
+  for (const ShapePair& p : self_pairs) {
+    const MovingShape& a = moving[p.a];
+    const MovingShape& b = moving[p.b];
+    SelfPairMotion motion;
+    const std::array<double, kDof> both = collision_detail::reachBounds(
+        *robot, {collision_detail::RobotShape{a.frame, a.primitive, a.origin, a.radius},
+                 collision_detail::RobotShape{b.frame, b.primitive, b.origin, b.radius}});
+    const unsigned relative = a.joints ^ b.joints;
+    for (std::size_t j = 0; j < kDof; ++j)
+      if (relative & (1u << j)) motion.reach[j] = both[j];
+    self_motion.push_back(motion);
+  }
+  if (balls.size() > kMaxBalls)
+    throw InputError(robot->source(), "robot", "needs more than " + std::to_string(kMaxBalls) + " cover balls");
+}
+
+double CollisionChecker::Impl::selfGap(const Scratch& s, const Eigen::Vector3d* centre, std::size_t k,
+                                       double enough) const {
+  const ShapePair& p = self_pairs[k];
+  const MovingShape& a = moving[p.a];
+  const MovingShape& b = moving[p.b];
+  // The narrow phase tests a against b inflated. Two lower bounds of that gap, the larger kept: a's balls to
+  // b's padded balls, and b's padded balls to a's exact shape (points of a and ball centres, which are points
+  // of b, are all the bound's reasoning moves).
+  // Ball pairs that cannot come below both the gap found so far and `enough` are skipped on their squared
+  // centre distance (no sqrt), and so is a ball of a whose distance from b's centre shows that none of b's
+  // balls (all within padded_cover of it) can.
+  double ball_gap = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d& b_centre = s.centre[p.b];
+  for (std::size_t i = a.ball_begin; i < a.ball_end; ++i) {
+    const double row_reach = std::min(ball_gap, enough) + balls[i].radius + b.padded_cover;
+    if (row_reach >= 0.0 && (centre[i] - b_centre).squaredNorm() >= row_reach * row_reach) continue;
+    for (std::size_t j = b.ball_begin; j < b.ball_end; ++j) {
+      const double radii = balls[i].radius + balls[j].padded_radius;
+      const double reach = std::min(ball_gap, enough) + radii;
+      const double d2 = (centre[i] - centre[j]).squaredNorm();
+      if (reach >= 0.0 && d2 >= reach * reach) continue;
+      ball_gap = std::min(ball_gap, std::sqrt(d2) - radii);
+    }
+  }
+  if (ball_gap >= enough) return enough;  // every pair skipped: the gap is at least `enough`
+  const Pose to_a = shapePose(s, p.a).inverse();
+  double b_to_a = std::numeric_limits<double>::infinity();
+  for (std::size_t j = b.ball_begin; j < b.ball_end; ++j)
+    b_to_a = std::min(b_to_a, primitiveDistance(a.primitive, to_a * centre[j]) - balls[j].padded_radius);
+  return std::max(ball_gap, b_to_a);
+}
+
+template <typename WorldRate, typename SelfRate>
+double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate, SelfRate&& selfRate,
+                                         double cap) const {
+  // Ball centres are points of their shapes: they move no faster than the shapes, and a ball keeps holding its
+  // piece about its moved centre. A gap g closing at rate r stays open for g / r.
+  // Ball centres are placed per shape on first need: most shapes are cleared by their box tests alone.
+  std::array<Eigen::Vector3d, kMaxBalls> centre;
+  std::uint64_t has_centres = 0;
+  const auto placeBalls = [&](std::size_t i) {
+    if (has_centres & (std::uint64_t{1} << i)) return;
+    has_centres |= std::uint64_t{1} << i;
+    const MovingShape& m = moving[i];
+    const Pose& link = s.frames[static_cast<std::size_t>(m.frame)];
+    for (std::size_t k = m.ball_begin; k < m.ball_end; ++k) centre[k] = link * balls[k].centre;
+  };
+  double best = cap;
+  const auto consider = [&](double gap, double rate) {
+    if (gap <= kDisplacementMargin) return false;  // touching, or the bound cannot tell
+    if (rate > 0.0) best = std::min(best, (gap - kDisplacementMargin) / rate);
+    return true;
+  };
+  // A lower bound of a gap that cannot lower `best` need not be refined. The bound is sqrt(d2) - offset: it is
+  // compared squared (a sqrt saved per test; the margin covers the rounding).
+  const auto settled = [&](double d2, double offset, double rate) {
+    const double need = kDisplacementMargin + (rate > 0.0 ? best * rate : 0.0);
+    const double reach = need + offset;
+    return reach < 0.0 || (rate > 0.0 ? d2 >= reach * reach : d2 > reach * reach);
+  };
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    if (world_range[i] == world_range[i + 1]) continue;
+    const MovingShape& m = moving[i];
+    const double rate = worldRate(i);
+    // The union box and each object's box are no farther than the object, and the balls lie within `cover`
+    // of the shape's centre: cheap ways to skip a shape, an object, a ball.
+    if (settled(world_union.squaredDistance(s.centre[i]), m.cover, rate)) continue;
+    for (std::size_t w = world_range[i]; w < world_range[i + 1]; ++w) {
+      const std::size_t b = world_pairs[w].b;
+      if (settled(world_bounds[b].squaredDistance(s.centre[i]), m.cover, rate)) continue;
+      placeBalls(i);
+      for (std::size_t k = m.ball_begin; k < m.ball_end; ++k) {
+        const double r = balls[k].radius;
+        if (settled(world_bounds[b].squaredDistance(centre[k]), r, rate)) continue;
+        if (!consider(fixed_world[b].paddedDistance(centre[k]) - r, rate)) return 0.0;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < self_pairs.size(); ++k) {
+    const ShapePair& p = self_pairs[k];
+    const double rate = selfRate(k);
+    if (settled((s.centre[p.a] - s.centre[p.b]).squaredNorm(), moving[p.a].cover + moving[p.b].padded_cover, rate))
+      continue;
+    const double enough = rate > 0.0 ? best * rate + kDisplacementMargin : std::numeric_limits<double>::infinity();
+    placeBalls(p.a);
+    placeBalls(p.b);
+    const double need = std::max(enough, 2.0 * kDisplacementMargin);
+    const double gap = selfGap(s, centre.data(), k, need);
+    if (gap >= need) continue;  // cannot lower `best` (and dividing it back could round it down)
+    if (!consider(gap, rate)) return 0.0;
+  }
+  return best;
+}
+
+double CollisionChecker::safeDisplacement(const JointVector& q) const {
+  if (!impl_->static_collisions.empty() || !finite(q)) return 0.0;
+  Scratch s;
+  impl_->prepare(q, s);
+  // Any point moves at most D: a shape approaches the world by D, a self pair closes by 2 D.
+  return impl_->safeBound(
+      s, [](std::size_t) { return 1.0; }, [](std::size_t) { return 2.0; }, std::numeric_limits<double>::infinity());
+}
+
+double CollisionChecker::safeMotionFraction(const JointVector& q, const JointVector& dq, double enough) const {
+  const Impl& m = *impl_;
+  if (!m.static_collisions.empty() || !finite(q) || !finite(dq) || !(enough > 0.0)) return 0.0;
+  Scratch s;
+  m.prepare(q, s);
+  const auto rate = [&](const std::array<double, kDof>& reach) {
+    double r = 0.0;
+    for (std::size_t j = 0; j < kDof; ++j) r += std::abs(dq[j]) * reach[j];
+    return r;
+  };
+  return m.safeBound(
+      s, [&](std::size_t i) { return rate(m.moving[i].reach); },
+      [&](std::size_t k) { return rate(m.self_motion[k].reach); }, enough);
+}
+
+}  // namespace puma_blocks
