@@ -77,8 +77,8 @@ void appendNumber(std::string& out, double v) {
   out.append(text, written.ptr);
 }
 
-// [{"t": t, "q": [q1, ..., q6], "qd": [...], "qdd": [...]}, ...]. Thousands of points: built as nlohmann::json objects and dumped they
-// took ~20 ms (an allocation per node), as text ~2 ms.
+// [{"t": t, "q": [q1, ..., q6], "qd": [...], "qdd": [...]}, ...]. Thousands of points: built as nlohmann::json
+// objects (an allocation per node) and dumped they took ten times as long as written as text here.
 std::string pointsJson(const TaskResult& r) {
   std::string out = "[";
   out.reserve(r.trajectory.points.size() * 400);

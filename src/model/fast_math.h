@@ -1,8 +1,8 @@
 #pragma once
 // Inline sin/cos and atan2 for the kinematics hot paths (internal to the core library).
 //
-// glibc's sincos (~12 ns) and atan2 (~25-40 ns) are out-of-line calls that made up most of the time of the
-// DH product and of the closed-form inverse kinematics. These versions are plain arithmetic the compiler
+// glibc's sincos and atan2 are out-of-line calls that made up most of the time of the DH product and of the
+// closed-form inverse kinematics (benchmarks/README.md, tuning history). These versions are plain arithmetic the compiler
 // can inline and overlap. Accuracy (checked in tests/test_fast_math.cpp against std::): a few 1e-16
 // absolute, i.e. one or two ulp, for the arguments used here; out-of-range arguments fall back to std::.
 

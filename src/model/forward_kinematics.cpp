@@ -20,8 +20,8 @@ inline void rotateAboutZ(Block&& r, double c, double s) {
 
 // A1(q1)...A6(q6) with A_j = Rz(q_j) Tz(d_j) Tx(a_j) Rx(alpha_j), kept as the three axes and origin of the
 // running frame: each step turns x, y about z, moves along the old z and the new x, then turns y, z about
-// x. About 60 multiplications and six inline sin/cos pairs; no 3x3 products. (glibc's sincos and the 3x3
-// products made the straightforward version ~225 ns here; this one is ~50 ns.)
+// x. About 60 multiplications and six inline sin/cos pairs; no 3x3 products: out-of-line sincos calls and 3x3
+// products made the straightforward version several times slower (benchmarks/README.md, tuning history).
 Pose chainProduct(const std::array<DhRow, kDof>& dh, const std::array<DhTwist, kDof>& twist, const JointVector& q) {
   Eigen::Vector3d x = Eigen::Vector3d::UnitX();
   Eigen::Vector3d y = Eigen::Vector3d::UnitY();

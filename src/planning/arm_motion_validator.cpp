@@ -16,8 +16,8 @@ namespace {
 // intervals between them). 1.0 is s2 itself. A tree planner's motion starts at a tree state and reaches into
 // unexplored space, so its collisions lie towards s2: on the across-the-wall query, 0.75 was the probe that
 // found most of them, 0.875 the third. Checking there first, and s2 among the probes rather than before them
-// (64 % of the motions RRTConnect tries collide, and most of those at a probe), cut the exact checks of a
-// run by 13 % (1,795 -> 1,567, same paths); RRT's rose by 1.7 % (its s2 collides more often).
+// (most motions RRTConnect tries collide, and most of those at a probe), cut the exact checks of its runs by
+// an eighth for the same paths; RRT's rose a little, its s2 colliding more often (benchmarks/README.md).
 constexpr double kProbes[] = {0.75, 0.5, 0.875, 1.0, 0.25, 0.625, 0.375, 0.125};
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 

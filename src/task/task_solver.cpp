@@ -447,7 +447,7 @@ void TaskRun::measureMotions() {
   for (std::size_t i = 1; i < n; ++i)
     own[i] = 0.5 * (motions_[i - 1].record.t_end + motions_[i].record.t_start);
   constexpr double kLengthStep = 0.01;  // s between the states whose distances are summed
-  // Distance queries cost ~10 us each: transfers get 24 samples, tool lines (short, slow) 6.
+  // Distance queries cost ten validity checks or more: transfers get 24 samples, tool lines (short, slow) 6.
   constexpr int kTransferClearanceSamples = 24, kToolLineClearanceSamples = 6;
   double min_clearance = std::numeric_limits<double>::infinity();
   std::map<int, std::size_t> record_index;
