@@ -1,28 +1,14 @@
 #include "puma_blocks/planning/joint_space.h"
 
-#include <atomic>
 #include <memory>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
-#include "puma_blocks/planning/seed_sequence.h"
+#include "puma_blocks/planning/seeded_sampler.h"
 
 namespace ob = ompl::base;
 
 namespace puma_blocks {
-
-namespace {
-
-// OMPL's samplers take their seeds from one process-wide generator, in creation order; a sampler seeded
-// locally makes a planning run independent of what ran before it (and of other threads).
-class SeededRealVectorSampler : public ob::RealVectorStateSampler {
- public:
-  SeededRealVectorSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-}  // namespace
 
 std::shared_ptr<ob::RealVectorStateSpace> makeJointSpace(const RobotModel& model) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(kDof));
@@ -38,12 +24,7 @@ std::shared_ptr<ob::RealVectorStateSpace> makeJointSpace(const RobotModel& model
   return space;
 }
 
-void setSamplerSeed(ob::StateSpace& space, std::uint64_t seed) {
-  auto sequence = std::make_shared<SeedSequence>(seed);
-  space.setStateSamplerAllocator([sequence](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<SeededRealVectorSampler>(s, sequence->next());
-  });
-}
+void setSamplerSeed(ob::StateSpace& space, std::uint64_t seed) { space.setStateSamplerAllocator(seededSamplers(seed)); }
 
 JointVector toJointVector(const ob::State* state) {
   const double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;

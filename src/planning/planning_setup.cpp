@@ -17,26 +17,6 @@ namespace puma_blocks {
 
 namespace {
 
-// A uniform sampler on its own seed. Its base class still draws one seed from OMPL's global generator when it is
-// constructed; that draw is harmless to this run but would shift another thread's, hence the lock below.
-class LocallySeededSampler : public ob::RealVectorStateSampler {
- public:
-  LocallySeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-// The n-th sampler allocated gets deriveSeed(seed, n), as with setSamplerSeed() (so planMotion's runs are
-// unchanged); here the sampler is also constructed under omplSeedMutex(), because planners allocate theirs
-// inside solve(), while other runs may be seeding.
-ob::StateSamplerAllocator lockedSeededSamplers(std::uint64_t seed) {
-  auto sequence = std::make_shared<SeedSequence>(seed);
-  return [sequence](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    std::lock_guard<std::recursive_mutex> lock(omplSeedMutex());
-    return std::make_shared<LocallySeededSampler>(s, sequence->next());
-  };
-}
-
 // SpaceInformation::printProperties() estimates the probability of a valid state and the length of a valid
 // motion from a thousand samples each: a benchmark of many short runs wants that once, not per run. When it is
 // printed, its samplers come from a sequence of their own, so that a run plans the same whether it was printed.
@@ -45,8 +25,8 @@ class DescribedSpaceInformation : public ob::SpaceInformation {
   DescribedSpaceInformation(const ob::StateSpacePtr& space, SetupDescription description, std::uint64_t seed)
       : ob::SpaceInformation(space),
         description_(description),
-        planning_(lockedSeededSamplers(deriveSeed(seed, 0))),
-        statistics_(lockedSeededSamplers(deriveSeed(seed, 3))) {
+        planning_(seededSamplers(deriveSeed(seed, 0))),
+        statistics_(seededSamplers(deriveSeed(seed, 3))) {
     space->setStateSamplerAllocator(planning_);
   }
   void printProperties(std::ostream& out) const override {
@@ -67,11 +47,6 @@ class DescribedSpaceInformation : public ob::SpaceInformation {
 };
 
 }  // namespace
-
-std::recursive_mutex& omplSeedMutex() {
-  static std::recursive_mutex m;
-  return m;
-}
 
 PlanningSetup makePlanningSetup(std::shared_ptr<const CollisionChecker> checker, const JointVector& from,
                                 const JointVector& to, const PlanOptions& options, SetupDescription description) {

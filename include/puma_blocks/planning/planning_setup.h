@@ -17,17 +17,9 @@
 #include "puma_blocks/planning/arm_motion_validator.h"
 #include "puma_blocks/planning/arm_validity_checker.h"
 #include "puma_blocks/planning/motion_planner.h"
+#include "puma_blocks/planning/seeded_sampler.h"
 
 namespace puma_blocks {
-
-/// \brief The lock held around every draw from OMPL's process-wide seed generator that a planning run depends
-/// on: RNG::setSeed followed by the construction of the planner, its nearest-neighbour structures and the path
-/// simplifier, the space's projection set-up, and every state sampler a run allocates.
-///
-/// OMPL's ompl::RNG objects take their seeds, in construction order, from one global generator; a draw made by
-/// another thread between a run's setSeed and its planner's construction would change that run. Recursive,
-/// because a sampler may be allocated while the lock is held (the projection set-up samples the space).
-std::recursive_mutex& omplSeedMutex();
 
 /// \brief Everything one planning run uses. The objects are shared with `simple` (its space information holds
 /// `validity` and `motion`), so their check counters count this run's checks.
