@@ -29,10 +29,7 @@ std::shared_ptr<const CollisionChecker> makeCollisionChecker(const Workcell& wor
 
 TaskOptions defaultTaskOptions(const Workcell& workcell) {
   TaskOptions options;
-  options.plan.planner = workcell.scenario.planning.planner;
-  options.plan.params = workcell.scenario.planning.params;
-  options.plan.time_limit = workcell.scenario.planning.time_limit;
-  options.plan.seed = workcell.scenario.planning.seed;
+  options.plan = planOptionsOf(workcell.scenario.planning);
   options.limits = workcell.limits;
   return options;
 }

@@ -193,10 +193,11 @@ int runBench(const std::vector<std::string>& args) {
   shardFrom(vm, settings);
   const Scene scene = loadScene(vm);
   settings.scenario_name = scene.scenario.name;
-  settings.time_limit = vm.count("time-limit") ? vm["time-limit"].as<double>() : scene.scenario.planning.time_limit;
+  const PlanOptions defaults = planOptionsOf(scene.scenario.planning);
+  settings.time_limit = vm.count("time-limit") ? vm["time-limit"].as<double>() : defaults.time_limit;
   if (!(std::isfinite(settings.time_limit) && settings.time_limit > 0.0))
     throw UsageError("--time-limit: expected a positive number of seconds, got " + std::to_string(settings.time_limit));
-  settings.seed = vm.count("seed") ? vm["seed"].as<std::uint64_t>() : scene.scenario.planning.seed;
+  settings.seed = vm.count("seed") ? vm["seed"].as<std::uint64_t>() : defaults.seed;
   const std::string out = vm.count("out") ? vm["out"].as<std::string>() : "";
   const bool quiet = vm.count("quiet") > 0;
   if (!out.empty()) {

@@ -165,7 +165,7 @@ int runSolve(const std::vector<std::string>& args) {
   task.compare_arms = vm.count("compare-arms") > 0;
   if (!(std::isfinite(task.margin) && task.margin >= 0.0))
     throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));
-  task.limits = loadKinematicLimits(defaultLimitsPath());
+  task.limits = scene.limits;
   const std::string out = vm.count("out") ? vm["out"].as<std::string>() : "";
   // The folder is made now so that an unwritable one fails before minutes of planning.
   const std::filesystem::path created_out = out.empty() ? std::filesystem::path() : firstMissingFolder(out);

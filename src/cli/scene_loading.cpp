@@ -2,21 +2,14 @@
 
 #include <cmath>
 
-#include <ompl/base/SpaceInformation.h>
-
 #include "puma_blocks/common/input_error.h"
-#include "puma_blocks/planning/joint_space.h"
 #include "puma_blocks/planning/planner_registry.h"
 
 namespace puma_blocks::cli {
 
 Scene loadScene(const po::variables_map& vm) {
   if (!vm.count("scenario")) throw UsageError("missing SCENARIO: expected the path of a scenario file (scenarios/*.yaml)");
-  Scene scene{loadScenario(vm["scenario"].as<std::string>()), nullptr, {}};
-  scene.robot = std::make_shared<const RobotModel>(
-      RobotModel::fromUrdfFile(scene.scenario.urdf.empty() ? defaultUrdfPath() : scene.scenario.urdf));
-  scene.self_collision = SelfCollisionMatrix::load(SelfCollisionMatrix::defaultPath());
-  return scene;
+  return loadWorkcell(vm["scenario"].as<std::string>());
 }
 
 std::string joinedPlannerNames() {
@@ -26,12 +19,10 @@ std::string joinedPlannerNames() {
 }
 
 PlanOptions planOptionsFrom(const po::variables_map& vm, const Scene& scene) {
-  const Scenario& scenario = scene.scenario;
-  PlanOptions o;
-  o.planner = vm.count("planner") ? vm["planner"].as<std::string>() : scenario.planning.planner;
-  o.time_limit = vm.count("time-limit") ? vm["time-limit"].as<double>() : scenario.planning.time_limit;
-  o.seed = vm.count("seed") ? vm["seed"].as<std::uint64_t>() : scenario.planning.seed;
-  o.params = scenario.planning.params;
+  PlanOptions o = planOptionsOf(scene.scenario.planning);
+  if (vm.count("planner")) o.planner = vm["planner"].as<std::string>();
+  if (vm.count("time-limit")) o.time_limit = vm["time-limit"].as<double>();
+  if (vm.count("seed")) o.seed = vm["seed"].as<std::uint64_t>();
   o.simplify = vm.count("no-simplify") == 0;  // only plan offers --no-simplify
   if (vm.count("attempts")) {
     o.attempts = vm["attempts"].as<int>();
@@ -49,8 +40,7 @@ PlanOptions planOptionsFrom(const po::variables_map& vm, const Scene& scene) {
     throw UsageError("--time-limit: expected a positive number of seconds, got " + std::to_string(o.time_limit));
   // Validate the planner and its parameters now, so a typo is a usage error before any work is done.
   try {
-    auto si = std::make_shared<ompl::base::SpaceInformation>(makeJointSpace(*scene.robot));
-    setPlannerParams(*makePlanner(o.planner, si), o.params);
+    validatePlanner(o.planner, o.params);
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }

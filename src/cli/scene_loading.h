@@ -6,6 +6,7 @@
 #include <string>
 
 #include "options.h"
+#include "puma_blocks/api/workcell.h"
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/model/robot_model.h"
 #include "puma_blocks/planning/motion_planner.h"
@@ -13,14 +14,11 @@
 
 namespace puma_blocks::cli {
 
-/// A loaded scenario, the robot it names, and the robot's self-collision matrix.
-struct Scene {
-  Scenario scenario;
-  std::shared_ptr<const RobotModel> robot;
-  SelfCollisionMatrix self_collision;
-};
+/// A loaded scenario, the robot it names, its self-collision matrix and joint limits: the library's Workcell.
+using Scene = Workcell;
 
-/// Loads the scenario named by the positional "scenario" argument. \throws UsageError when absent.
+/// Loads the workcell of the scenario named by the positional "scenario" argument (loadWorkcell).
+/// \throws UsageError when absent.
 Scene loadScene(const po::variables_map& vm);
 
 /// Planner, parameters, time limit and seed: the command line's where given, else the scenario's.

@@ -297,4 +297,13 @@ PlanResult planMotion(std::shared_ptr<const CollisionChecker> checker, const Joi
   return result;
 }
 
+PlanOptions planOptionsOf(const PlanningSettings& settings) {
+  PlanOptions o;
+  o.planner = settings.planner;
+  o.params = settings.params;
+  o.time_limit = settings.time_limit;
+  o.seed = settings.seed;
+  return o;
+}
+
 }  // namespace puma_blocks

@@ -2,6 +2,7 @@
 
 #include <functional>
 
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/est/ProjEST.h>
@@ -135,6 +136,13 @@ void setPlannerParams(ob::Planner& planner, const std::map<std::string, std::str
                            (p->getRangeSuggestion().empty() ? "" : " (suggested range " + p->getRangeSuggestion() + ")"));
     }
   }
+}
+
+void validatePlanner(const std::string& name, const std::map<std::string, std::string>& params) {
+  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(6);
+  space->setBounds(-1.0, 1.0);
+  auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+  setPlannerParams(*makePlanner(name, si), params);
 }
 
 }  // namespace puma_blocks

@@ -9,6 +9,7 @@
 
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/common/types.h"
+#include "puma_blocks/scenario/scenario.h"
 
 namespace puma_blocks {
 
@@ -33,6 +34,10 @@ struct PlanOptions {
   /// drawing this many candidates per spread; used instead of the planner when found. 0: straight to the planner.
   int via_points = 0;
 };
+
+/// \brief The one place a scenario's planner settings (planner, parameters, time limit per motion, seed) become
+/// PlanOptions; every other field at its default. Command-line options are applied over the result.
+PlanOptions planOptionsOf(const PlanningSettings& settings);
 
 /// \brief Outcome of planning one motion. A failure is a value, not an exception.
 struct PlanResult {

@@ -20,4 +20,9 @@ ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::Sp
 /// naming an unknown parameter or a rejected value, with the planner's valid parameter names.
 void setPlannerParams(ompl::base::Planner& planner, const std::map<std::string, std::string>& params);
 
+/// \brief Checks a planner name and its parameters before any work is done: the planner is made on a 6-D unit
+/// joint space (its parameters do not depend on the bounds) and `params` set on it.
+/// \throws InputError as makePlanner() and setPlannerParams() do.
+void validatePlanner(const std::string& name, const std::map<std::string, std::string>& params);
+
 }  // namespace puma_blocks
