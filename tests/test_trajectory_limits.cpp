@@ -74,7 +74,10 @@ TEST(KinematicLimitsFile, RejectsAMissingKeyNamingIt) {
 
 TEST(KinematicLimitsFile, RejectsAWrongNumberOfJoints) {
   const std::string message = parseError("max_velocity: [1, 2, 3]\nmax_acceleration: [1, 1, 1, 1, 1, 1]\n");
-  EXPECT_NE(message.find("limits.yaml: max_velocity: expected a sequence of 6"), std::string::npos) << message;
+  EXPECT_NE(message.find("limits.yaml: max_velocity: expected a list of 6 numbers > 0 (rad/s), got a list of 3 items "
+                         "(line 1, column 15)"),
+            std::string::npos)
+      << message;
 }
 
 TEST(KinematicLimitsFile, RejectsANonPositiveLimitNamingTheElement) {
@@ -84,7 +87,8 @@ TEST(KinematicLimitsFile, RejectsANonPositiveLimitNamingTheElement) {
 
 TEST(KinematicLimitsFile, RejectsANonNumber) {
   const std::string message = parseError("max_velocity: [1, 2, 3, 4, 5, 6]\nmax_acceleration: [1, 1, fast, 1, 1, 1]\n");
-  EXPECT_NE(message.find("limits.yaml: max_acceleration[2]: expected a number, got 'fast'"), std::string::npos)
+  EXPECT_NE(message.find("limits.yaml: max_acceleration[2]: expected a number > 0 (rad/s^2), got 'fast' (line 2"),
+            std::string::npos)
       << message;
 }
 
@@ -98,6 +102,15 @@ TEST(KinematicLimitsFile, RejectsAScaleOutsideZeroToOne) {
 TEST(KinematicLimitsFile, RejectsAnUnknownKey) {
   const std::string message = parseError(std::string(kValid) + "max_jerk: [1, 1, 1, 1, 1, 1]\n");
   EXPECT_NE(message.find("limits.yaml: max_jerk: unknown key"), std::string::npos) << message;
+}
+
+// The scenario loader's reader: a misspelt key gets a suggestion, two documents are refused.
+TEST(KinematicLimitsFile, SuggestsTheKeyMeantAndRefusesTwoDocuments) {
+  const std::string misspelt = parseError("max_velocty: [1, 2, 3, 4, 5, 6]\nmax_acceleration: [1, 1, 1, 1, 1, 1]\n");
+  EXPECT_NE(misspelt.find("limits.yaml: max_velocty:"), std::string::npos) << misspelt;
+  EXPECT_NE(misspelt.find("max_velocity"), std::string::npos) << misspelt;
+  const std::string two = parseError(std::string(kValid) + "---\n" + kValid);
+  EXPECT_NE(two.find("holds 2 YAML documents"), std::string::npos) << two;
 }
 
 TEST(KinematicLimitsFile, RejectsInvalidYamlAndNonMappings) {

@@ -188,49 +188,6 @@ void readScenario(const YamlValue& root, const std::string& base_dir, Scenario& 
   if (auto p = m.optional("planning")) s.planning = readPlanning(*p);
 }
 
-/// YAML is text: refuse bytes no YAML file may hold (NUL, other control characters, broken UTF-8)
-/// with their position, rather than let the parser make a string of them.
-void checkIsText(const std::string& text, const std::string& source) {
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t length = 1;
-    bool ok;
-    if (c < 0x80) {
-      ok = c >= 0x20 ? c != 0x7f : (c == '\t' || c == '\n' || c == '\r');
-    } else {
-      length = c >= 0xf0 && c < 0xf5 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
-      ok = length != 0 && c < 0xf5 && i + length <= text.size();
-      for (std::size_t k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
-    }
-    if (!ok) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "0x%02x", c);
-      throw InputError(source, "", std::string("not a YAML text file: byte ") + hex + " at line " +
-                                       std::to_string(line) + ", column " + std::to_string(column) +
-                                       (c == 0 ? " (binary data?)" : " (expected UTF-8 text)"));
-    }
-    if (c == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-    i += length;
-  }
-}
-
-/// A document without a value where text stands that the parser could not place (a stray ',' or ']') is a
-/// syntax error; yaml-cpp 0.7 reports it as an empty document instead.
-void rejectStrayIndicator(const std::string& text, const std::string& source, const YAML::Mark& mark) {
-  const std::size_t at = mark.pos >= 0 ? static_cast<std::size_t>(mark.pos) : text.size();
-  const char c = at < text.size() ? text[at] : '\0';
-  if (c != ',' && c != ']' && c != '}' && c != ':' && c != '?') return;
-  const std::string where = scenario_detail::describeMark(mark);
-  throw InputError(source, "", std::string("not valid YAML: unexpected '") + c + "' where a value belongs" +
-                                   (where.empty() ? "" : " (" + where + ")"));
-}
-
 std::string locate(const ReadContext& context, std::string field) {
   // Fall back to the nearest enclosing key path that was read ("blocks.items[3].position" -> "blocks.items[3]").
   while (!field.empty()) {
@@ -245,21 +202,7 @@ std::string locate(const ReadContext& context, std::string field) {
 }  // namespace
 
 Scenario parseScenario(const std::string& yaml, const std::string& source, const std::string& base_dir) {
-  checkIsText(yaml, source);
-  YAML::Node root;
-  try {
-    const scenario_detail::YamlDocumentScan scan = scenario_detail::scanYamlDocuments(yaml);
-    if (scan.ends_empty) rejectStrayIndicator(yaml, source, scan.empty_mark);
-    if (scan.documents == 0 || (scan.documents == 1 && scan.ends_empty))
-      throw InputError(source, "", "the file is empty; expected a YAML map with keys " + kTopKeysText);
-    if (scan.documents > 1)
-      throw InputError(source, "", "holds " + std::to_string(scan.documents) +
-                                       " YAML documents (separated by '---'); expected exactly one");
-    root = YAML::Load(yaml);  // one document, so Load reads all of it
-  } catch (const YAML::Exception& e) {
-    const std::string at = scenario_detail::describeMark(e.mark);
-    throw InputError(source, "", "not valid YAML: " + e.msg + (at.empty() ? "" : " (" + at + ")"));
-  }
+  const YAML::Node root = scenario_detail::loadOneDocument(yaml, source, "a YAML map with keys " + kTopKeysText);
 
   ReadContext context{source, {}};
   Scenario s;

@@ -1,5 +1,6 @@
 #pragma once
-// Counting the documents of a YAML text without YAML::LoadAll (private to the scenario loader).
+// Loading one YAML document safely: counting the documents of a text without YAML::LoadAll. Shared by the
+// loaders of the scenario and of the joint limits (private to the library).
 //
 // yaml-cpp 0.7's LoadAll never returns on some malformed inputs (a lone ',' among them, found by our fuzzer;
 // upstream jbeder/yaml-cpp#1040, fixed after 0.7 by jbeder/yaml-cpp#1319): its parser reports an empty document
@@ -10,6 +11,7 @@
 #include <string>
 
 #include <yaml-cpp/mark.h>
+#include <yaml-cpp/node/node.h>
 
 namespace puma_blocks::scenario_detail {
 
@@ -22,5 +24,10 @@ struct YamlDocumentScan {
 
 /// Parses \p text event by event. Throws YAML::Exception on syntax errors, as YAML::Load does.
 YamlDocumentScan scanYamlDocuments(const std::string& text);
+
+/// \brief The one document of \p yaml, parsed: text only (no control bytes, valid UTF-8), exactly one document
+/// (empty: "the file is empty; expected <expected>"), no stray flow indicator. \throws InputError naming
+/// \p source, with the line and column.
+YAML::Node loadOneDocument(const std::string& yaml, const std::string& source, const std::string& expected);
 
 }  // namespace puma_blocks::scenario_detail

@@ -1,10 +1,13 @@
 #include "puma_blocks/trajectory/kinematic_limits.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <optional>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
+
+#include "../scenario/yaml_documents.h"
+#include "../scenario/yaml_reader.h"
 
 #include "puma_blocks/common/data_paths.h"
 #include "puma_blocks/common/input_error.h"
@@ -13,44 +16,29 @@
 namespace puma_blocks {
 namespace {
 
-std::string where(const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  if (m.is_null()) return "";
-  return " (line " + std::to_string(m.line + 1) + ")";
-}
+using scenario_detail::ReadContext;
+using scenario_detail::YamlMap;
+using scenario_detail::YamlValue;
 
-double readNumber(const YAML::Node& node, const std::string& source, const std::string& field) {
-  if (!node.IsScalar()) throw InputError(source, field, "expected a number" + where(node));
-  double value = 0.0;
-  if (!YAML::convert<double>::decode(node, value))
-    throw InputError(source, field, "expected a number, got '" + node.Scalar() + "'" + where(node));
-  if (!std::isfinite(value)) throw InputError(source, field, "expected a finite number" + where(node));
-  return value;
-}
-
-JointVector readPositiveJointVector(const YAML::Node& root, const std::string& key, const std::string& source,
-                                    const std::string& unit) {
-  const YAML::Node node = root[key];
-  if (!node) throw InputError(source, key, "missing: expected a sequence of " + std::to_string(kDof) +
-                                               " numbers > 0 (" + unit + ")");
-  if (!node.IsSequence() || node.size() != kDof)
-    throw InputError(source, key, "expected a sequence of " + std::to_string(kDof) + " numbers > 0 (" + unit +
-                                      ")" + where(node));
+JointVector readPositiveJointVector(const YamlMap& m, const std::string& key, const std::string& unit) {
+  const std::string expectation = "a list of " + std::to_string(kDof) + " numbers > 0 (" + unit + ")";
+  const YamlValue list = m.required(key, expectation);
+  if (!list.isList() || list.size() != kDof) list.expected(expectation);
   JointVector out{};
+  const std::vector<YamlValue> items = list.items(expectation);
   for (std::size_t i = 0; i < kDof; ++i) {
-    const std::string field = key + "[" + std::to_string(i) + "]";
-    out[i] = readNumber(node[i], source, field);
-    if (out[i] <= 0.0) throw InputError(source, field, "expected a number > 0 (" + unit + ")" + where(node[i]));
+    out[i] = items[i].number("a number > 0 (" + unit + ")");
+    if (out[i] <= 0.0) items[i].expected("a number > 0 (" + unit + ")");
   }
   return out;
 }
 
-double readScale(const YAML::Node& root, const std::string& key, const std::string& source) {
-  const YAML::Node node = root[key];
-  if (!node) return 1.0;
-  const double value = readNumber(node, source, key);
-  if (!(value > 0.0 && value <= 1.0)) throw InputError(source, key, "expected a number in (0, 1]" + where(node));
-  return value;
+double readScale(const YamlMap& m, const std::string& key) {
+  const std::optional<YamlValue> value = m.optional(key);
+  if (!value) return 1.0;
+  const double scale = value->number("a number in (0, 1]");
+  if (!(scale > 0.0 && scale <= 1.0)) value->expected("a number in (0, 1]");
+  return scale;
 }
 
 }  // namespace
@@ -82,26 +70,18 @@ void KinematicLimits::validate(const std::string& source) const {
 }
 
 KinematicLimits parseKinematicLimits(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
-  if (!root.IsMap()) throw InputError(source, "", "expected a mapping with keys max_velocity, max_acceleration");
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    if (key != "max_velocity" && key != "max_acceleration" && key != "velocity_scale" &&
-        key != "acceleration_scale")
-      throw InputError(source, key,
-                       "unknown key (expected max_velocity, max_acceleration, velocity_scale, acceleration_scale)" +
-                           where(entry.first));
-  }
+  // The scenario loader's reader: key paths, line and column, suggestions for misspelt keys.
+  const YAML::Node root = scenario_detail::loadOneDocument(yaml_text, source, "a YAML map with keys max_velocity, max_acceleration");
+  ReadContext context{source, {}};
+  const YamlMap m = YamlValue(root, "", root.Mark(), context)
+                        .map({"max_velocity", "max_acceleration", "velocity_scale", "acceleration_scale"},
+                             "a mapping with keys max_velocity, max_acceleration (and optionally velocity_scale, "
+                             "acceleration_scale)");
   KinematicLimits limits;
-  limits.max_velocity = readPositiveJointVector(root, "max_velocity", source, "rad/s");
-  limits.max_acceleration = readPositiveJointVector(root, "max_acceleration", source, "rad/s^2");
-  limits.velocity_scale = readScale(root, "velocity_scale", source);
-  limits.acceleration_scale = readScale(root, "acceleration_scale", source);
+  limits.max_velocity = readPositiveJointVector(m, "max_velocity", "rad/s");
+  limits.max_acceleration = readPositiveJointVector(m, "max_acceleration", "rad/s^2");
+  limits.velocity_scale = readScale(m, "velocity_scale");
+  limits.acceleration_scale = readScale(m, "acceleration_scale");
   return limits;
 }
 
