@@ -7,7 +7,9 @@
 // is evaluated, once per iteration (see include/puma_blocks/bench/benchmark_convergence.h).
 //
 // Run: build/benchmarks/figure2_error [--trials 100] [--max-iterations 10000] [--seed 1] [--threads 2]
-//        [--scenario scenarios/seed-5-two-stacks.yaml] [--out figure2_error.csv]
+//        [--range R] [--scenario scenarios/seed-5-two-stacks.yaml] [--out figure2_error.csv]
+// --range: both planners' step size (OMPL's "range" parameter, rad); absent, OMPL's default (a fifth of the
+// space's extent for RRT and RRTConnect). The report's planners took short steps; compare both.
 // Writes OUT (per iteration count: mean, median, quartiles and solved fraction per planner) and, beside it,
 // OUT with "_solved" before ".csv" (per trial: iterations to an exact solution, 0 when none).
 
@@ -41,6 +43,7 @@ struct Settings {
   unsigned int max_iterations = 10000;
   std::uint64_t seed = 1;
   unsigned int threads = 2;
+  std::string range;  // OMPL's "range" parameter as given; empty: OMPL's default
 };
 
 Settings parse(int argc, char** argv) {
@@ -55,10 +58,12 @@ Settings parse(int argc, char** argv) {
     else if (key == "--max-iterations") s.max_iterations = static_cast<unsigned int>(std::stoul(value));
     else if (key == "--seed") s.seed = std::stoull(value);
     else if (key == "--threads") s.threads = static_cast<unsigned int>(std::stoul(value));
+    else if (key == "--range") s.range = value;
     else throw std::invalid_argument("unknown option " + key);
   }
   if (s.trials == 0 || s.max_iterations == 0 || s.threads == 0)
     throw std::invalid_argument("--trials, --max-iterations and --threads must be positive");
+  if (!s.range.empty() && !(std::stod(s.range) > 0.0)) throw std::invalid_argument("--range must be positive (rad)");
   return s;
 }
 
@@ -113,6 +118,7 @@ int main(int argc, char** argv) {
         PlanOptions options;
         options.planner = planners[p];
         options.seed = runSeed(settings.seed, static_cast<unsigned int>(t));
+        if (!settings.range.empty()) options.params["range"] = settings.range;
         traces[p][t] = traceConvergence(checker, from, to, options, probes);
         std::lock_guard<std::mutex> lock(print);
         if (++done % 20 == 0 || done == total) std::fprintf(stderr, "figure2: %zu/%zu trials done\n", done, total);
