@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -20,14 +19,16 @@ const std::map<std::string, int> kLayer{{"common", 0},     {"model", 1},    {"sc
                                         {"trajectory", 3}, {"planning", 4}, {"task", 5},     {"io", 6},
                                         {"bench", 6},      {"api", 7}};
 
-// The modules a file includes from, by name, with the line.
+// The modules a file includes from, by name, with the line: `#include "puma_blocks/MODULE/...`.
 std::vector<std::pair<std::string, std::string>> includedModules(const fs::path& file) {
-  static const std::regex include(R"re(^\s*#\s*include\s+"puma_blocks/([a-z_]+)/)re");
+  const std::string prefix = "#include \"puma_blocks/";
   std::vector<std::pair<std::string, std::string>> out;
   std::ifstream in(file);
   for (std::string line; std::getline(in, line);) {
-    std::smatch m;
-    if (std::regex_search(line, m, include)) out.emplace_back(m[1].str(), line);
+    const std::size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line.compare(start, prefix.size(), prefix) != 0) continue;
+    const std::size_t name = start + prefix.size(), slash = line.find('/', name);
+    if (slash != std::string::npos) out.emplace_back(line.substr(name, slash - name), line);
   }
   return out;
 }
