@@ -11,6 +11,7 @@
 #include "puma_blocks/task/blocks_problem.h"
 #include "puma_blocks/task/move_bound.h"
 #include "puma_blocks/task/optimal_strategy.h"
+#include "puma_blocks/task/seed_rule.h"
 #include "puma_blocks/task/seed_strategy.h"
 #include "puma_blocks/task/stacks.h"
 #include "puma_blocks/task/strategy.h"
@@ -362,10 +363,52 @@ TEST(TableStrategy, FailsWithAReasonWithoutEnoughFreeSpots) {
   EXPECT_TRUE(planTable(makeBlocksProblem({{0, 1, 2}}, {}, {2, 1, 0}, 2)).solved);
 }
 
+// --- The report's rule between its approaches ---
+
+std::string describePlan(const Plan& plan) {
+  std::string text = plan.solved ? "solved:" : "not solved: " + plan.reason;
+  for (const auto& m : plan.moves) text += " " + describe(m);
+  return text;
+}
+
+TEST(SeedRule, TakesTheFirstApproachExactlyWhenNSquaredIsBelowTheTableCells) {
+  EXPECT_EQ(chooseSeedApproach(5, 51, 20).strategy, "seed");  // 25 < 1020: the seed's table in 2 cm cells
+  EXPECT_EQ(chooseSeedApproach(4, 4, 4).strategy, "table");   // 16 = 16: not below
+  EXPECT_EQ(chooseSeedApproach(3, 5, 2).strategy, "seed");    // 9 < 10
+  EXPECT_EQ(chooseSeedApproach(4, 5, 3).strategy, "table");   // 16 >= 15
+  const std::string why = chooseSeedApproach(5, 51, 20).why;
+  EXPECT_NE(why.find("N^2 = 5^2 = 25 < L x B = 51 x 20 = 1020"), std::string::npos) << why;
+  EXPECT_NE(chooseSeedApproach(4, 4, 4).why.find("alternate approach"), std::string::npos);
+}
+
+TEST(SeedRule, PlansWhatTheChosenStrategyPlansAndSaysWhichAndWhy) {
+  for (const Scene& scene : seedScenes()) {
+    BlocksProblem p = sceneProblem(scene, 4);
+    const std::size_t n = scene.positions.size();
+    for (const auto& [length, breadth] : {std::pair<int, int>{51, 20}, {static_cast<int>(n), 1}}) {
+      p.table_length_cells = length;
+      p.table_breadth_cells = breadth;
+      const Plan rule = planSeedRule(p);
+      const bool first = n * n < static_cast<std::size_t>(length * breadth);
+      const Plan expected = first ? planSeed(p) : planTable(p);
+      EXPECT_EQ(rule.strategy, "seed-rule");
+      EXPECT_EQ(describePlan(rule), describePlan(expected)) << scene.name;
+      EXPECT_NE(rule.rule.find(first ? "first approach" : "alternate approach"), std::string::npos) << rule.rule;
+    }
+  }
+}
+
+TEST(SeedRule, RefusesAProblemThatDoesNotKnowItsTable) {
+  const auto p = sceneProblem(seedScenes()[2], std::nullopt);
+  EXPECT_THROW(planSeedRule(p), InputError);
+}
+
 // --- Selection by name ---
 
 TEST(Strategies, AreSelectedByName) {
-  const auto p = sceneProblem(seedScenes()[2], std::nullopt);
+  auto p = sceneProblem(seedScenes()[2], std::nullopt);
+  p.table_length_cells = 51;
+  p.table_breadth_cells = 20;
   for (const auto& name : strategyNames()) EXPECT_EQ(planMoves(p, name).strategy, name);
   EXPECT_EQ(planMoves(p).strategy, "optimal");
   EXPECT_THROW(planMoves(p, "fastest"), InputError);

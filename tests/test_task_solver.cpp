@@ -101,6 +101,26 @@ TEST(TaskSolver, SeedAndTableStrategiesAlsoBuildTheTower) {
   }
 }
 
+TEST(TaskSolver, TheSeedRuleTakesTheSeedApproachOnTheSeedTableAndSaysWhy) {
+  // The seed's table, 1.0 x 0.4 m, scanned in 2 cm cells: 51 x 20 (the far row edge falls just outside in floating
+  // point, and inside the edge margin anyway) = 1020 > 5^2, so the report's first approach.
+  Fixture f = load("seed-5-two-stacks");
+  f.options.strategy = "seed";
+  const TaskResult seed = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  f.options.strategy = "seed-rule";
+  const TaskResult rule = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(rule.solved) << rule.failure;
+  expectTowerBuilt(f, rule);
+  EXPECT_NE(rule.strategy_rule.find("25 < L x B = 51 x 20 = 1020"), std::string::npos) << rule.strategy_rule;
+  EXPECT_NE(rule.strategy_rule.find("first approach"), std::string::npos) << rule.strategy_rule;
+  ASSERT_EQ(rule.moves.size(), seed.moves.size());
+  for (std::size_t i = 0; i < rule.moves.size(); ++i) {
+    EXPECT_EQ(rule.moves[i].block, seed.moves[i].block) << "move " << i + 1;
+    EXPECT_TRUE(rule.moves[i].to.isApprox(seed.moves[i].to)) << "move " << i + 1;
+  }
+  EXPECT_TRUE(seed.strategy_rule.empty());
+}
+
 TEST(TaskSolver, APlanningFailureIsReportedWithTheMoveAndReason) {
   Fixture f = load("seed-5-two-stacks");
   f.options.plan.time_limit = 1e-6;  // no planner finds the way round the wall in a microsecond

@@ -14,6 +14,7 @@
 #include "puma_blocks/io/atomic_file.h"
 #include "puma_blocks/io/solution_writer.h"
 #include "puma_blocks/io/viewer_html.h"
+#include "puma_blocks/task/strategy.h"
 #include "puma_blocks/task/task_solver.h"
 #include "puma_blocks/trajectory/kinematic_limits.h"
 #include "scene_loading.h"
@@ -53,6 +54,7 @@ void printSummary(const TaskResult& r, const TaskOptions& o) {
   std::printf("\n%s: %zu moves (fewest possible: %d), strategy %s, planner %s, seed %llu\n",
               r.solved ? "solved" : "FAILED", r.moves.size(), r.lower_bound, o.strategy.c_str(),
               o.plan.planner.c_str(), static_cast<unsigned long long>(o.plan.seed));
+  if (!r.strategy_rule.empty()) std::printf("seed rule: %s\n", r.strategy_rule.c_str());
   if (!r.solved) std::printf("reason: %s\n", r.failure.c_str());
   std::printf("motion %.2f s, rest-to-rest lower bound %.2f s (%.2fx), %s timing, minimum clearance %.1f mm "
               "(margin %.1f mm)\n",
@@ -115,7 +117,8 @@ int runSolve(const std::vector<std::string>& args) {
   po::options_description options("Options");
   options.add_options()
       ("help", "show this help")
-      ("strategy", po::value<std::string>()->default_value("optimal"), "optimal | seed | table")
+      ("strategy", po::value<std::string>()->default_value("optimal"), "optimal | seed | table | seed-rule (the seed report's choice between seed and table: "
+       "seed when N^2 < L x B, the table's area in spot cells)")
       ("planner", po::value<std::string>(), "OMPL planner for the transfers (default: the scenario's, else rrtconnect)")
       ("param", po::value<std::vector<std::string>>()->composing(), "planner parameter K=V (repeatable)")
       ("time-limit", po::value<double>(), "planning time limit per transfer, seconds (default: the scenario's)")
@@ -143,7 +146,7 @@ int runSolve(const std::vector<std::string>& args) {
   const po::variables_map vm = parseArguments(args, options, positional);
   if (vm.count("help")) {
     printCommandHelp(std::cout, "solve",
-                     "SCENARIO [--strategy optimal|seed|table] [--planner NAME] [--param K=V]... [--time-limit S] "
+                     "SCENARIO [--strategy optimal|seed|table|seed-rule] [--planner NAME] [--param K=V]... [--time-limit S] "
                      "[--seed N] [--attempts N] [--planner-only] [--compare-arms] [--timing blend|stop] [--max-deviation R] [--margin M] "
                      "[--strict-margin] [--sample-period S] "
                      "[--out DIR] [--html FILE.html] [--quiet]",
@@ -155,8 +158,9 @@ int runSolve(const std::vector<std::string>& args) {
   const Scene scene = loadScene(vm);
   TaskOptions task;
   task.strategy = vm["strategy"].as<std::string>();
-  if (task.strategy != "optimal" && task.strategy != "seed" && task.strategy != "table")
-    throw UsageError("--strategy: expected optimal, seed or table, got '" + task.strategy + "'");
+  const std::vector<std::string>& names = strategyNames();
+  if (std::find(names.begin(), names.end(), task.strategy) == names.end())
+    throw UsageError("--strategy: expected optimal, seed, table or seed-rule, got '" + task.strategy + "'");
   task.plan = planOptionsFrom(vm, scene);
   task.timing = timingFrom(vm);
   task.margin = vm["margin"].as<double>();

@@ -113,6 +113,7 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
   j["scenario_file"] = scenario.file.empty() ? "" : std::filesystem::absolute(scenario.file).lexically_normal().string();
   j["urdf"] = robot.source();
   j["strategy"] = options.strategy;
+  if (!r.strategy_rule.empty()) j["strategy_rule"] = r.strategy_rule;
   j["planner"] = options.plan.planner;
   j["seed"] = options.plan.seed;
   j["lower_bound"] = r.lower_bound;

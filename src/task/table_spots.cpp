@@ -21,6 +21,14 @@ double footprintDistance(const Obstacle& o, const Eigen::Vector2d& p) {
 
 }  // namespace
 
+SpotGrid tableSpotGrid(const Scenario& scenario, const TableSpotOptions& options) {
+  // From the corners, as the scan places its points, so that the count and the scan agree to the last bit.
+  const Eigen::Vector2d lo = scenario.table.center.head<2>() - 0.5 * scenario.table.size.head<2>();
+  const Eigen::Vector2d hi = scenario.table.center.head<2>() + 0.5 * scenario.table.size.head<2>();
+  return {static_cast<int>(std::floor((hi.x() - lo.x()) / options.grid)) + 1,
+          static_cast<int>(std::floor((hi.y() - lo.y()) / options.grid)) + 1};
+}
+
 std::vector<Eigen::Vector2d> freeTableSpots(const Scenario& scenario, const std::vector<Eigen::Vector2d>& occupied,
                                             const Eigen::Vector2d& destination, const Eigen::Vector2d& near,
                                             const TableSpotOptions& options) {
@@ -30,10 +38,9 @@ std::vector<Eigen::Vector2d> freeTableSpots(const Scenario& scenario, const std:
   const Eigen::Vector2d lo = scenario.table.center.head<2>() - 0.5 * scenario.table.size.head<2>();
   const Eigen::Vector2d hi = scenario.table.center.head<2>() + 0.5 * scenario.table.size.head<2>();
   std::vector<Eigen::Vector2d> spots;
-  const int nx = static_cast<int>(std::floor((hi.x() - lo.x()) / options.grid));
-  const int ny = static_cast<int>(std::floor((hi.y() - lo.y()) / options.grid));
-  for (int i = 0; i <= nx; ++i) {
-    for (int k = 0; k <= ny; ++k) {
+  const SpotGrid grid = tableSpotGrid(scenario, options);
+  for (int i = 0; i < grid.columns; ++i) {
+    for (int k = 0; k < grid.rows; ++k) {
       const Eigen::Vector2d p(lo.x() + i * options.grid, lo.y() + k * options.grid);
       if ((p - lo).minCoeff() < r + options.margin || (hi - p).minCoeff() < r + options.margin) continue;
       if ((p - destination).norm() < keep) continue;

@@ -56,6 +56,9 @@ AbstractTask abstractTask(const Scenario& scenario, const WorldState& world) {
   const Eigen::Vector2d centre = scenario.table.center.head<2>();
   task.free_spots = packSpots(freeTableSpots(scenario, bases, destination, centre), scenario.block_radius).size();
   task.problem = makeBlocksProblemFromStacks(task.stacks, at_destination, goalIndices(scenario), task.free_spots);
+  const SpotGrid grid = tableSpotGrid(scenario);
+  task.problem.table_length_cells = grid.columns;
+  task.problem.table_breadth_cells = grid.rows;
   return task;
 }
 
@@ -289,6 +292,7 @@ TaskResult TaskRun::run() {
   const Plan plan = planMoves(task_.problem, options_.strategy);
   result_.timing.strategy_s = secondsSince(ts);
   result_.lower_bound = plan.lower_bound;
+  result_.strategy_rule = plan.rule;
   for (std::size_t id = 0; id < task_.problem.spot_stack.size(); ++id)
     spot_xy_[static_cast<int>(id)] = task_.stacks[task_.problem.spot_stack[id]].base;
 

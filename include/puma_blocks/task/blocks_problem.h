@@ -20,6 +20,10 @@ struct BlocksProblem {
   std::vector<int> goal;
   /// For spot ids 0..k-1: the index of the stack that stood there in the list given to makeBlocksProblem.
   std::vector<std::size_t> spot_stack;
+  /// The table's size in the cells of the spot search (tableSpotGrid), the seed report's L x B, which its rule
+  /// between its two approaches reads (strategy "seed-rule"). 0 x 0 when unknown (problems built from abstract stacks).
+  int table_length_cells = 0;
+  int table_breadth_cells = 0;
 };
 
 /// \brief Builds a problem from abstract stacks.

@@ -11,7 +11,7 @@ namespace puma_blocks {
 
 /// \brief A strategy's result. Failure is a status with a reason, not an exception.
 struct Plan {
-  std::string strategy;     ///< "optimal", "seed" or "table"
+  std::string strategy;     ///< "optimal", "seed", "table" or "seed-rule"
   bool solved = false;      ///< true when `moves` lead from the initial state to the goal tower
   std::vector<Move> moves;  ///< in execution order; each legal in the state the previous ones leave
   int lower_bound = 0;      ///< moveLowerBound of the initial state
@@ -19,6 +19,8 @@ struct Plan {
   std::string reason;
   /// optimal only: true when the exhaustive fewest-moves search produced the moves (the rule alone fell short).
   bool searched = false;
+  /// seed-rule only: which of the report's approaches its rule took, and why (the numbers it compared).
+  std::string rule;
 
   /// Number of moves.
   std::size_t count() const { return moves.size(); }

@@ -1,6 +1,7 @@
 #pragma once
 // Free places on the table where a block can be set down aside (kinematic reachability is checked by the caller).
 
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,7 +16,19 @@ struct TableSpotOptions {
   double margin = 0.03;  ///< m of free space kept around a block (for the fingers and palm) beyond touching
 };
 
-/// \brief Candidate spots (block centre XY) on a grid over the table: the block's circle inside the table top by
+/// \brief The grid the spot search scans over the table top: `columns` along x, `rows` along y, `options.grid`
+/// apart from the table's corner. The seed report's rule between its two approaches counts the table's area in
+/// these cells (its L x B).
+struct SpotGrid {
+  int columns = 0;
+  int rows = 0;
+  std::size_t cells() const { return static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows); }
+};
+
+/// \brief The grid freeTableSpots scans for this scenario's table.
+SpotGrid tableSpotGrid(const Scenario& scenario, const TableSpotOptions& options = {});
+
+/// \brief Candidate spots (block centre XY) on the grid over the table (tableSpotGrid): the block's circle inside the table top by
 /// `margin`, clear by `margin` of every obstacle standing on the table at block height, at least 2r + margin from the
 /// destination and from every position in `occupied`. Sorted by distance to `near`, nearest first (ties by x, y).
 std::vector<Eigen::Vector2d> freeTableSpots(const Scenario& scenario, const std::vector<Eigen::Vector2d>& occupied,

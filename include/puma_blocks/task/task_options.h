@@ -27,7 +27,7 @@ inline TimingOptions taskTiming() {
 
 /// \brief Settings of a task solve. Plain struct with defaults.
 struct TaskOptions {
-  std::string strategy = "optimal";  ///< "optimal", "seed" or "table"
+  std::string strategy = "optimal";  ///< one of strategyNames(): "optimal", "seed", "table", "seed-rule"
   PlanOptions plan;                  ///< planner, parameters, time limit per transfer, base seed, resolution
   double approach_height = 0.08;     ///< m: pre-grasp / pre-place tool height above the block centre
   int yaw_count = 12;                ///< grasp yaws tried over a full turn

@@ -61,6 +61,7 @@ struct TaskResult {
   std::string failure;       ///< why it failed (empty when solved)
   int failed_move = -1;      ///< index of the move that failed, -1 if none or before any move
   int lower_bound = 0;       ///< fewest moves possible (from the blocks world)
+  std::string strategy_rule;  ///< seed-rule only: which approach the report's rule took, and why (Plan::rule)
   std::vector<MoveRecord> moves;
   std::vector<TaskEvent> events;
   std::vector<Eigen::Vector3d> final_positions;  ///< block centres at the end, indexed like Scenario::blocks
