@@ -1,12 +1,18 @@
 #!/usr/bin/python3
-"""The seed report's Figure 4 with our solver: whole-task `solve` time against the number of blocks (3 to 10) in
-its three initial arrangements, 10 trials each (seeds 1..10), RRTConnect for every transfer.
+"""The seed report's Figure 4 with our solver: whole-task `solve` against the number of blocks (3 to 10) in its three
+initial arrangements, every block-ordering strategy on the same scenes and seeds (seed: the report's Algorithms 1-3;
+table: its alternate approach; optimal: ours; seed-rule: the report's choice between its two), 10 trials each
+(seeds 1..10), RRTConnect for every transfer. Per run: moves (and the fewest), compute time, and the duration of the
+motion the arm executes.
 
 Scenes are generated into a temporary folder (kept with --keep), each like the seed's scenes (table, wall, shelf,
 destination at (-0.25, 0.62); docs/seed-report.md):
   separate   blocks alone on the table, in two rows on the blocks' side of the wall (the seed's 3-block positions
              first); goal: the tower in order of distance from the wall (as seed-3-scattered)
-  one-stack  one column at (0.25, 0.6); goal: the column reversed (as seed-4-one-stack)
+  one-stack  one column b1..bn (bottom to top) at (0.25, 0.6); goal: b1, b3, b4, ..., bn, b2, the seed's own goal
+             for its one-stack scene (green, white, red, blue from the column green, blue, white, red)
+             generalised: the bottom block first, so every strategy must dig it out (the column reversed, as
+             seed-4-one-stack has it, takes every strategy only n moves)
   two-stacks columns at (0.25, 0.6) (ceil(n/2) blocks) and (0.15, 0.6); goal: the columns' blocks interleaved from
              the bottom (a, b, a, b, ...), which takes blocks off both columns before the tower can start
 When a scene cannot be done as the seed set it up because a block is out of the gripper's reach (its solve with
@@ -15,8 +21,13 @@ order: the shelf left out (a 9th block's grasp point, 0.51 m up, leaves no room 
 0.1 m higher (a 10th block, 0.57 m up, needs the wrist bent past what the wrist housing allows, |q5| ~95 deg, for
 a top-down grasp anywhere on the table). The CSV says which ("variant"); other failures are kept as failures.
 
-Writes CSV rows: arrangement, blocks, variant, trial, seed, solved, moves, fewest_moves, total_s, planning_s.
-Usage: figure4_task_time.py [--binary build/puma-blocks] [--trials 10] [--jobs 2] [--out figure4_task_time.csv]
+The scene for each arrangement and size is chosen once, by solving it with the optimal strategy and seed 1.
+
+Writes CSV rows: arrangement, blocks, variant, strategy, trial, seed, solved, moves, fewest_moves, total_s (compute,
+inside the process), planning_s, duration_s (the motion), bound_s (its rest-to-rest lower bound), approach (what
+seed-rule chose), failure.
+Usage: figure4_task_time.py [--binary build/puma-blocks] [--trials 10] [--jobs 2] [--strategies seed,table,...]
+                            [--out figure4_task_time.csv]
 """
 import argparse
 import csv
@@ -29,7 +40,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ARRANGEMENTS = ["separate", "one-stack", "two-stacks"]
-SIZES = range(3, 11)
+STRATEGIES = ["seed", "table", "optimal", "seed-rule"]
 H = 0.06  # block height (m)
 
 
@@ -48,7 +59,8 @@ def block_layout(arrangement, n):
         return blocks, goal
     if arrangement == "one-stack":
         blocks = [("b%d" % (i + 1), 0.25, y, (i + 0.5) * H) for i in range(n)]
-        return blocks, [b[0] for b in reversed(blocks)]
+        names = [b[0] for b in blocks]
+        return blocks, [names[0]] + names[2:] + [names[1]]
     a, b = (n + 1) // 2, n // 2
     col_a = [("a%d" % (i + 1), 0.25, y, (i + 0.5) * H) for i in range(a)]
     col_b = [("b%d" % (i + 1), 0.15, y, (i + 0.5) * H) for i in range(b)]
@@ -81,20 +93,39 @@ def scene_yaml(arrangement, n, variant):
     return "\n".join(lines)
 
 
-def solve(binary, scene, seed, out_dir):
-    proc = subprocess.run([binary, "solve", scene, "--planner", "rrtconnect", "--seed", str(seed), "--quiet",
-                           "--out", out_dir], capture_output=True, text=True)
+def solve(binary, scene, seed, out_dir, strategy="optimal"):
+    proc = subprocess.run([binary, "solve", scene, "--strategy", strategy, "--planner", "rrtconnect", "--seed",
+                           str(seed), "--quiet", "--out", out_dir], capture_output=True, text=True)
     if proc.returncode not in (0, 1):
         raise RuntimeError("%s --seed %d: exit %d: %s" % (scene, seed, proc.returncode, proc.stderr.strip()))
     with open(os.path.join(out_dir, "solution.json")) as f:
         j = json.load(f)
     return {"solved": int(j["status"] == "solved"), "moves": len(j["moves"]),
             "fewest_moves": j.get("lower_bound", ""), "total_s": j["timing"]["total_s"],
-            "planning_s": j["timing"]["planning_s"], "failure": j.get("failure", {}).get("reason", "")}
+            "planning_s": j["timing"]["planning_s"], "duration_s": j["trajectory"]["duration_s"],
+            "bound_s": j["trajectory"].get("lower_bound_s", ""), "approach": approach(j.get("strategy_rule", "")),
+            "failure": j.get("failure", {}).get("reason", "")}
+
+
+def approach(rule):
+    """What seed-rule chose, from the sentence solve records ("" for the other strategies)."""
+    if not rule:
+        return ""
+    return "seed" if "first approach" in rule else "table"
 
 
 def out_of_reach(result):
     return "no collision-free top-down" in result["failure"]
+
+
+def parse_sizes(text):
+    sizes = []
+    for part in text.split(","):
+        lo, _, hi = part.partition("-")
+        sizes += range(int(lo), int(hi or lo) + 1)
+    if not sizes or min(sizes) < 1:
+        raise SystemExit("figure4_task_time.py: --sizes: expected block counts such as 3-10 or 3,5,10, got '%s'" % text)
+    return sizes
 
 
 def main():
@@ -102,16 +133,19 @@ def main():
     parser.add_argument("--binary", default=os.path.join(ROOT, "build/puma-blocks"))
     parser.add_argument("--trials", type=int, default=10)
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--strategies", default=",".join(STRATEGIES))
+    parser.add_argument("--sizes", default="3-10", help="block counts, e.g. 3-10 or 3,5,10")
     parser.add_argument("--out", default="figure4_task_time.csv")
     parser.add_argument("--keep", help="write the scenes into this folder and keep them")
     args = parser.parse_args()
 
+    sizes = parse_sizes(args.sizes)
     work = args.keep or tempfile.mkdtemp(prefix="puma_fig4_")
     os.makedirs(work, exist_ok=True)
     # The seed's scene where its blocks are within the gripper's reach, else the nearest one that is (seed 1).
     scenes = {}
     for arrangement in ARRANGEMENTS:
-        for n in SIZES:
+        for n in sizes:
             for variant in VARIANTS:
                 path = os.path.join(work, "%s-%d-%s.yaml" % (arrangement, n, variant[0].replace(",", "").replace(" ", "-")))
                 with open(path, "w") as f:
@@ -123,20 +157,22 @@ def main():
             scenes[(arrangement, n)] = (path, variant[0])
             print("figure4: %s %d blocks: %s" % (arrangement, n, variant[0]), file=sys.stderr)
 
-    jobs = [(a, n, t) for a in ARRANGEMENTS for n in SIZES for t in range(args.trials)]
+    strategies = args.strategies.split(",")
+    jobs = [(a, n, s, t) for a in ARRANGEMENTS for n in sizes for s in strategies for t in range(args.trials)]
 
     def run(job):
-        a, n, t = job
+        a, n, s, t = job
         path, variant = scenes[(a, n)]
-        r = solve(args.binary, path, t + 1, os.path.join(work, "out-%s-%d-%d" % (a, n, t)))
-        r.update({"arrangement": a, "blocks": n, "variant": variant, "trial": t, "seed": t + 1})
+        r = solve(args.binary, path, t + 1, os.path.join(work, "out-%s-%d-%s-%d" % (a, n, s, t)), s)
+        r.update({"arrangement": a, "blocks": n, "variant": variant, "strategy": s, "trial": t, "seed": t + 1})
         return r
 
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
         rows = list(pool.map(run, jobs))
     with open(args.out, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["arrangement", "blocks", "variant", "trial", "seed", "solved", "moves",
-                                          "fewest_moves", "total_s", "planning_s", "failure"])
+        w = csv.DictWriter(f, fieldnames=["arrangement", "blocks", "variant", "strategy", "trial", "seed", "solved",
+                                          "moves", "fewest_moves", "total_s", "planning_s", "duration_s", "bound_s",
+                                          "approach", "failure"])
         w.writeheader()
         w.writerows(rows)
     print("figure4: wrote %s (%d solves; scenes in %s)" % (args.out, len(rows), work), file=sys.stderr)

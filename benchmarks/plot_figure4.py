@@ -1,11 +1,16 @@
 #!/usr/bin/python3
-"""Plots figure4_task_time's CSV like the seed's Figure 4 (whole-task time against blocks, per arrangement), with
-the seed's bars for 3 to 5 blocks (docs/seed-report.md) beside ours and our move counts above our bars.
-Also prints the table (markdown) that RESULTS.md shows.
+"""Plots figure4_task_time's CSV like the seed's Figure 4, one panel an arrangement, one line a strategy: the moves,
+our compute time, and the duration of the motion the arm executes, against the number of blocks, with the seed's
+whole-task times for 3 to 5 blocks (docs/seed-report.md) on the motion row, the only like-for-like place for them
+(the seed timed planning and executing its simulated motion together).
+
+Also writes the table (markdown) RESULTS.md shows, and how each strategy's move count grows with the blocks: the
+exponent k of moves ~ N^k fitted by least squares on log-log over the sizes solved.
 
 Usage: plot_figure4.py figure4_task_time.csv figure4_task_time.png [table.md]
 """
 import csv
+import math
 import statistics
 import sys
 
@@ -14,11 +19,125 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-ARRANGEMENTS = [("separate", "all separate", "tab:green"), ("one-stack", "one stack", "tab:blue"),
-                ("two-stacks", "two stacks", "tab:orange")]
+ARRANGEMENTS = [("separate", "all separate"), ("one-stack", "one stack"), ("two-stacks", "two stacks")]
+STRATEGY_STYLE = {"seed": ("tab:red", "o", "-"), "table": ("tab:purple", "s", "-"),
+                  "optimal": ("tab:green", "^", "-"), "seed-rule": ("tab:orange", "x", ":")}
 # The seed's Figure 4 (seconds, 2.2 GHz i5, read off its bars; docs/seed-report.md).
 SEED = {"separate": {3: 7.4, 4: 7.8, 5: 9.7}, "one-stack": {3: 8.1, 4: 11.0, 5: 16.0},
         "two-stacks": {3: 8.6, 4: 12.4, 5: 20.5}}
+NAN = float("nan")
+
+
+def median_or_nan(values):
+    return statistics.median(values) if values else NAN
+
+
+def cells(rows):
+    """(arrangement, blocks, strategy) -> what the table and the plot show, over the solved runs."""
+    out = {}
+    for r in rows:
+        out.setdefault((r["arrangement"], int(r["blocks"]), r["strategy"]), []).append(r)
+    summary = {}
+    for key, runs in out.items():
+        solved = [r for r in runs if r["solved"] == "1"]
+        failures = sorted({r["failure"] for r in runs if r["solved"] != "1"})
+        summary[key] = {
+            "runs": len(runs), "solved": len(solved), "variant": runs[0]["variant"], "fewest": runs[0]["fewest_moves"],
+            "moves": median_or_nan([int(r["moves"]) for r in solved]),
+            "compute": median_or_nan([float(r["total_s"]) for r in solved]),
+            "duration": median_or_nan([float(r["duration_s"]) for r in solved]),
+            "bound": median_or_nan([float(r["bound_s"]) for r in solved if r["bound_s"]]),
+            "approach": ",".join(sorted({r["approach"] for r in runs if r.get("approach")})),
+            "failure": failures[0] if failures else "",
+        }
+    return summary
+
+
+def growth_exponent(points):
+    """Least-squares slope of log(moves) against log(N)."""
+    if len(points) < 2:
+        return NAN
+    xs = [math.log(n) for n, _ in points]
+    ys = [math.log(m) for _, m in points]
+    mx, my = statistics.mean(xs), statistics.mean(ys)
+    sxx = sum((x - mx) ** 2 for x in xs)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else NAN
+
+
+def plot(summary, sizes, strategies, target):
+    rows = [("moves", "moves (median)"), ("compute", "compute time, s (median)"),
+            ("duration", "motion the arm executes, s (median)")]
+    fig, axes = plt.subplots(len(rows), len(ARRANGEMENTS), figsize=(15, 11), sharex=True)
+    for col, (a, label) in enumerate(ARRANGEMENTS):
+        for row, (field, ylabel) in enumerate(rows):
+            ax = axes[row][col]
+            for s in strategies:
+                colour, marker, line = STRATEGY_STYLE.get(s, ("black", ".", "-"))
+                pts = [(n, summary[(a, n, s)][field]) for n in sizes if (a, n, s) in summary]
+                pts = [(n, v) for n, v in pts if v == v]
+                if pts:
+                    ax.plot([p[0] for p in pts], [p[1] for p in pts], marker=marker, linestyle=line, color=colour,
+                            label=s)
+            if field == "moves":
+                fewest = [(n, int(summary[(a, n, strategies[0])]["fewest"])) for n in sizes
+                          if (a, n, strategies[0]) in summary and summary[(a, n, strategies[0])]["fewest"]]
+                ax.plot([p[0] for p in fewest], [p[1] for p in fewest], color="grey", linestyle="--", label="fewest")
+                ax.set_title(label)
+            if field == "duration":
+                seed_n = sorted(SEED[a])
+                ax.bar(seed_n, [SEED[a][n] for n in seed_n], 0.5, color="lightgrey", edgecolor="black",
+                       label="seed report: whole task", zorder=0)
+                ax.set_xlabel("blocks")
+            if col == 0:
+                ax.set_ylabel(ylabel)
+            ax.grid(True, alpha=0.3)
+            ax.set_xticks(sizes)
+    axes[0][0].legend(fontsize=8)
+    axes[2][0].legend(fontsize=8)
+    fig.suptitle("The seed's Figure 4, like for like: every strategy on the same scenes and seeds (RRTConnect)")
+    fig.tight_layout()
+    fig.savefig(target, dpi=100)
+
+
+def table(summary, sizes, strategies):
+    lines = ["| arrangement | blocks | scene | strategy | solved | moves (fewest) | compute s | motion s | "
+             "motion bound s | seed's whole task s |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for a, label in ARRANGEMENTS:
+        for n in sizes:
+            for s in strategies:
+                c = summary.get((a, n, s))
+                if not c:
+                    continue
+                seed = SEED[a].get(n)
+                name = s + (" (took %s)" % c["approach"] if c["approach"] else "")
+                lines.append("| %s | %d | %s | %s | %d/%d | %s (%s) | %.2f | %.1f | %.1f | %s |" % (
+                    label, n, c["variant"], name, c["solved"], c["runs"],
+                    "%g" % c["moves"] if c["moves"] == c["moves"] else "-", c["fewest"], c["compute"], c["duration"],
+                    c["bound"], "~%.1f" % seed if seed else ""))
+    lines += ["", "Growth of the move count with the blocks, moves ~ N^k fitted over the sizes solved (and the moves "
+              "at the smallest and largest of them):", "",
+              "| arrangement | " + " | ".join(strategies) + " | fewest |", "|---|" + "---|" * (len(strategies) + 1)]
+    for a, label in ARRANGEMENTS:
+        cols = []
+        for s in strategies + ["fewest"]:
+            src = strategies[0] if s == "fewest" else s
+            pts = []
+            for n in sizes:
+                c = summary.get((a, n, src))
+                if not c:
+                    continue
+                value = int(c["fewest"]) if s == "fewest" and c["fewest"] else c["moves"]
+                if value == value and (s == "fewest" or c["solved"] == c["runs"]):
+                    pts.append((n, value))
+            k = growth_exponent(pts)
+            cols.append("k = %.2f (%g at %d, %g at %d)" % (k, pts[0][1], pts[0][0], pts[-1][1], pts[-1][0])
+                        if pts else "-")
+        lines.append("| %s | %s |" % (label, " | ".join(cols)))
+    failures = sorted({(a, n, s, c["failure"]) for (a, n, s), c in summary.items() if c["failure"]})
+    if failures:
+        lines += ["", "Failures (the first reason of each):", ""]
+        lines += ["- %s, %d blocks, %s: %s" % f for f in failures]
+    return "\n".join(lines) + "\n"
 
 
 def main():
@@ -27,69 +146,11 @@ def main():
     with open(source) as f:
         rows = list(csv.DictReader(f))
     sizes = sorted({int(r["blocks"]) for r in rows})
-    cell = {}
-    for a, _, _ in ARRANGEMENTS:
-        for n in sizes:
-            runs = [r for r in rows if r["arrangement"] == a and int(r["blocks"]) == n]
-            if not runs:
-                continue
-            solved = [r for r in runs if r["solved"] == "1"]
-            times = [float(r["total_s"]) for r in solved]
-            cell[(a, n)] = {
-                "runs": len(runs), "solved": len(solved), "variant": runs[0]["variant"],
-                "mean": statistics.mean(times) if times else float("nan"),
-                "sd": statistics.stdev(times) if len(times) > 1 else 0.0,
-                "median": statistics.median(times) if times else float("nan"),
-                "moves": statistics.median([int(r["moves"]) for r in solved]) if solved else float("nan"),
-                "fewest": runs[0]["fewest_moves"],
-                "planning": statistics.mean([float(r["planning_s"]) for r in solved]) if solved else float("nan"),
-            }
-
-    fig, (ax, ax_seed) = plt.subplots(1, 2, figsize=(13, 5), gridspec_kw={"width_ratios": [8, 3]})
-    width = 0.27
-    for i, (a, label, colour) in enumerate(ARRANGEMENTS):
-        xs = [n + (i - 1) * width for n in sizes if (a, n) in cell]
-        ms = [cell[(a, n)]["mean"] for n in sizes if (a, n) in cell]
-        sds = [cell[(a, n)]["sd"] for n in sizes if (a, n) in cell]
-        hatches = {"seed scene": "", "no shelf": "//", "no shelf, base 0.1 m higher": "xx"}
-        hatches = [hatches.get(cell[(a, n)]["variant"], "..") for n in sizes if (a, n) in cell]
-        bars = ax.bar(xs, ms, width, yerr=sds, color=colour, label=label, capsize=2)
-        for bar, hatch, n in zip(bars, hatches, [n for n in sizes if (a, n) in cell]):
-            bar.set_hatch(hatch)
-            if cell[(a, n)]["moves"] != cell[(a, n)]["moves"]:  # nothing solved: no move count to show
-                continue
-            ax.text(bar.get_x() + bar.get_width() / 2, 0.02, "%g" % cell[(a, n)]["moves"], ha="center",
-                    va="bottom", fontsize=7, color="white", fontweight="bold")
-        seed_n = sorted(SEED[a])
-        ax_seed.bar([n + (i - 1) * width for n in seed_n], [SEED[a][n] for n in seed_n], width, color=colour,
-                    label=label)
-    ax.set_xlabel("blocks")
-    ax.set_ylabel("whole-task solve time (s), mean of 10 seeds")
-    ax.set_title("Ours: puma-blocks solve, RRTConnect (white: moves; xx: no shelf, base 0.1 m higher)",
-                 fontsize=10)
-    ax.set_xticks(sizes)
-    ax.legend()
-    ax.grid(True, axis="y", alpha=0.3)
-    ax_seed.set_xlabel("blocks")
-    ax_seed.set_ylabel("seconds")
-    ax_seed.set_title("The seed's Figure 4 (2.2 GHz i5)")
-    ax_seed.set_xticks([3, 4, 5])
-    ax_seed.grid(True, axis="y", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(target, dpi=110)
-
-    lines = ["| arrangement | blocks | scene | solved | moves (fewest) | time s: mean (sd) | median | planning s | seed's s |",
-             "|---|---|---|---|---|---|---|---|---|"]
-    for a, label, _ in ARRANGEMENTS:
-        for n in sizes:
-            if (a, n) not in cell:
-                continue
-            c = cell[(a, n)]
-            seed = SEED[a].get(n)
-            lines.append("| %s | %d | %s | %d/%d | %g (%s) | %.2f (%.2f) | %.2f | %.2f | %s |" % (
-                label, n, c["variant"], c["solved"], c["runs"], c["moves"], c["fewest"], c["mean"],
-                c["sd"], c["median"], c["planning"], "~%.1f" % seed if seed else ""))
-    text = "\n".join(lines) + "\n"
+    strategies = [s for s in STRATEGY_STYLE if any(r["strategy"] == s for r in rows)]
+    strategies += sorted({r["strategy"] for r in rows} - set(strategies))
+    summary = cells(rows)
+    plot(summary, sizes, strategies, target)
+    text = table(summary, sizes, strategies)
     if table_path:
         with open(table_path, "w") as f:
             f.write(text)
