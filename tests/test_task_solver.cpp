@@ -101,6 +101,33 @@ TEST(TaskSolver, SeedAndTableStrategiesAlsoBuildTheTower) {
   }
 }
 
+TEST(TaskSolver, ASpotTheArmCannotPlaceAtMakesTheNextTrySomewhereElse) {
+  // Ten blocks in two columns, each set on its own spot (the table strategy): for a3, the spots nearest the
+  // column leave no collision-free placement (the column's neighbour, the arm's reach). The grid's neighbours of
+  // such a spot fail alike, so the candidates tried are spread a block's width apart; nearest-first without the
+  // spreading failed here (move 3: "no collision-free top-down placement of 'a3'").
+  std::string yaml =
+      "name: ten-in-two-columns\n"
+      "robot: {urdf: puma560/puma560.urdf, base: [0.0, 0.0, 0.471], start_deg: [0, 90, -90, 0, 0, 0]}\n"
+      "table: {center: [0.0, 0.7, -0.01], size: [1.0, 0.4, 0.02]}\n"
+      "obstacles:\n  - {name: wall, box: {center: [0.0, 0.7, 0.6], size: [0.02, 0.4, 1.2]}}\n"
+      "blocks:\n  radius: 0.03\n  height: 0.06\n  items:\n";
+  std::string tower;
+  for (const char* column : {"a", "b"})
+    for (int i = 0; i < 5; ++i)
+      yaml += std::string("    - {name: ") + column + std::to_string(i + 1) + ", position: [" +
+              (column[0] == 'a' ? "0.25" : "0.15") + ", 0.6, " + std::to_string(0.03 + 0.06 * i) + "]}\n";
+  for (int i = 0; i < 5; ++i) tower += (i ? ", a" : "a") + std::to_string(i + 1) + ", b" + std::to_string(i + 1);
+  yaml += "goal: {tower: [" + tower + "], at: [-0.25, 0.62]}\n";
+  Fixture f = load("seed-5-two-stacks");
+  f.scenario = parseScenario(yaml, "ten-in-two-columns", dataPath(""));
+  f.options.strategy = "table";
+  const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(r.solved) << r.failure;
+  expectTowerBuilt(f, r);
+  EXPECT_EQ(static_cast<int>(r.moves.size()), r.lower_bound);
+}
+
 TEST(TaskSolver, TheSeedRuleTakesTheSeedApproachOnTheSeedTableAndSaysWhy) {
   // The seed's table, 1.0 x 0.4 m, scanned in 2 cm cells: 51 x 20 (the far row edge falls just outside in floating
   // point, and inside the edge margin anyway) = 1020 > 5^2, so the report's first approach.

@@ -177,7 +177,11 @@ Landing TaskRun::landing(const Move& move, const BlocksState& state) const {
       for (std::size_t b = 0; b < world_.block_positions.size(); ++b) occupied.push_back(world_.block_positions[b].head<2>());
       for (const auto& [id, xy] : spot_xy_) occupied.push_back(xy);
       const Eigen::Vector2d near = world_.block_positions[static_cast<std::size_t>(move.block)].head<2>();
-      for (const Eigen::Vector2d& xy : freeTableSpots(scenario_, occupied, scenario_.goal->at, near))
+      // Nearest first, but each candidate a block's width and margin from those before it: the grid's neighbours
+      // of a spot the arm cannot place at mostly fail for the same reason (the wall, a neighbour), so the next
+      // try should be somewhere else.
+      for (const Eigen::Vector2d& xy :
+           packSpots(freeTableSpots(scenario_, occupied, scenario_.goal->at, near), scenario_.block_radius))
         l.candidates.push_back(Eigen::Vector3d(xy.x(), xy.y(), z0));
       break;
     }
@@ -222,7 +226,7 @@ MovePlan TaskRun::planWithMargin(const JointVector& q, const MoveSpec& spec, Mov
 }
 
 bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) {
-  constexpr int kMaxSpotsTried = 6;
+  constexpr int kMaxSpotsTried = 8;
   const int n = static_cast<int>(plan.moves.size());
   for (int k = 0; k < n; ++k) {
     const Move& move = plan.moves[static_cast<std::size_t>(k)];
@@ -235,6 +239,7 @@ bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) 
     rec.onto = landing.onto;
     MovePlan mp;
     mp.failure = "no free table spot for '" + name + "'";
+    std::string first_failure;
     int tried = 0;
     for (const Eigen::Vector3d& to : landing.candidates) {
       if (++tried > kMaxSpotsTried) break;
@@ -250,6 +255,14 @@ bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) 
         rec.to = to;
         break;
       }
+      if (tried == 1) first_failure = mp.failure;
+    }
+    // Where several spots were tried, the nearest one's reason is the one to show (the farther ones often fail
+    // only for being far), with how many others failed too.
+    if (!mp.ok && tried > 1) {
+      const int others = std::min(tried, kMaxSpotsTried) - 1;
+      mp.failure = first_failure + " (and " + std::to_string(others) + " other table spot" + (others > 1 ? "s" : "") +
+                   " tried)";
     }
     for (const PlannedMotion& m : mp.motions) {
       rec.motions.push_back(m.record);
