@@ -375,6 +375,7 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
                          "the joint limits for the tool pointing down " +
                          std::to_string(std::lround(c.options->approach_height * 1e3)) + " mm above it)";
     plan.failure += " (" + std::to_string(c.options->yaw_count) + " yaws x every IK branch tried)";
+    plan.no_grasp = pick;
     return plan;
   }
 

@@ -256,10 +256,11 @@ bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) 
         break;
       }
       if (tried == 1) first_failure = mp.failure;
+      if (mp.no_grasp) break;
     }
     // Where several spots were tried, the nearest one's reason is the one to show (the farther ones often fail
     // only for being far), with how many others failed too.
-    if (!mp.ok && tried > 1) {
+    if (!mp.ok && tried > 1 && !mp.no_grasp) {
       const int others = std::min(tried, kMaxSpotsTried) - 1;
       mp.failure = first_failure + " (and " + std::to_string(others) + " other table spot" + (others > 1 ? "s" : "") +
                    " tried)";

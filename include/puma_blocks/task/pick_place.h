@@ -60,6 +60,8 @@ struct PlannedMotion {
 struct MovePlan {
   bool ok = false;
   std::string failure;
+  /// On failure: the block has no grasp where it stands, so no other landing for it can help.
+  bool no_grasp = false;
   std::vector<PlannedMotion> motions;  ///< on failure: those planned before the failing one, plus the failed one
   JointVector q_end{};
   double grasps_s = 0.0, planning_s = 0.0;
