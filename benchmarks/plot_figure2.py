@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Plots figure2_error's CSV: mean remaining distance against iterations for RRT and RRTConnect, with the
-quartiles shaded and the seed report's two claims marked.
+quartiles shaded and the seed report's two claims marked; with a third argument, also writes the table of what
+the claims are judged by (RESULTS.md shows it).
 
-Usage: plot_figure2.py figure2_error.csv figure2_error.png
+Usage: plot_figure2.py figure2_error.csv figure2_error.png [table.md]
 """
 import csv
+import statistics
 import sys
 
 import matplotlib
@@ -25,6 +27,57 @@ def trial_count(source):
         return max(planners.count(p) for p in set(planners))
     except (OSError, ValueError):
         return None
+
+
+def solved_after(source):
+    """planner -> iterations each trial took to connect (0 = not within the budget), from the per-trial file."""
+    out = {}
+    with open(source[:-len(".csv")] + "_solved.csv") as f:
+        for r in csv.DictReader(f):
+            out.setdefault(r["planner"], []).append(int(r["solved_after"]))
+    return out
+
+
+def first_below(k, mean, level):
+    for x, m in zip(k, mean):
+        if m == m and m < level:
+            return "%d" % x
+    return "not within %d" % k[-1]
+
+
+def mean_at(k, mean, x):
+    for kk, m in zip(k, mean):
+        if kk >= x:
+            return "%.2f" % m
+    return "-"
+
+
+def table(rows, source):
+    k = [int(x) for x in column(rows, "iterations")]
+    trials = solved_after(source)
+    names = (("rrt", "RRT"), ("rrtconnect", "RRTConnect"))
+    cells = {}
+    for planner, _ in names:
+        runs = trials.get(planner, [])
+        done = sorted(t for t in runs if t > 0)
+        mean = column(rows, planner + "_mean")
+        q = statistics.quantiles(done, n=4) if len(done) > 1 else [float("nan")] * 3
+        cells[planner] = [
+            "%d of %d" % (len(done), len(runs)),
+            ("{:,} [{:,.0f}, {:,.0f}], {:,} to {:,}".format(int(statistics.median(done)), q[0], q[2], done[0], done[-1])
+             if done else "-"),
+            " / ".join(mean_at(k, mean, x) for x in (100, 1000, 10000) if x <= k[-1]),
+            "%d %%" % round(100.0 * sum(1 for t in done if t <= 100) / len(runs)) if runs else "-",
+            first_below(k, mean, 0.45), first_below(k, mean, 0.01)]
+    labels = ["trials connected within {:,} iterations".format(k[-1]),
+              "iterations to connect (connected trials): median [q1, q3], range",
+              "mean error after 100 / 1,000 / 10,000 iterations (rad)", "connected by 100 iterations",
+              "first k with mean error below 0.45 (the seed: RRT after ~10,000)",
+              "first k with mean error below 0.01 (the seed: BiRRT within 100)"]
+    lines = ["| | RRT | RRTConnect |", "|---|---|---|"]
+    for i, label in enumerate(labels):
+        lines.append("| %s | %s | %s |" % (label, cells["rrt"][i], cells["rrtconnect"][i]))
+    return "\n".join(lines) + "\n"
 
 
 def main():
@@ -63,6 +116,9 @@ def main():
     ax_solved.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
     fig.savefig(target, dpi=110)
+    if len(sys.argv) > 3:
+        with open(sys.argv[3], "w") as f:
+            f.write(table(rows, source))
 
 
 if __name__ == "__main__":
