@@ -44,3 +44,10 @@ if(PUMA_NODE)
             ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.mjs)
   set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS "browser")
 endif()
+
+# The benchmark sweep through Slurm: a job array of `bench --shard` runs and a dependent merge on the one-node
+# cluster of scripts/slurm-cluster, checked against the single-process sweep. Fails (does not skip) when Slurm's
+# packages are missing (scripts/setup installs them); "ctest -L cluster" runs it alone, "-LE cluster" leaves it out.
+add_test(NAME cluster_sweep
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster_sweep_test.sh $<TARGET_FILE:puma-blocks> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster_sweep PROPERTIES LABELS "cluster" TIMEOUT 300)
