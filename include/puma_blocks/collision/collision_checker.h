@@ -196,6 +196,7 @@ class CollisionChecker {
   std::vector<PrimitivePair> narrowPhasePairs(const JointVector& q, PairSelection selection) const;
 
  private:
+  friend class SphereChecker;  // builds its sphere model from the same scene (sphere_checker.h)
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,126 @@
+// The sphere checker (issue 15) on the seed's 5-block scene (scenarios/seed-5-two-stacks.yaml): amortised time a
+// configuration of SphereChecker::isValidBatch and of single isValid calls, scalar and AVX2 kernels, beside
+// CollisionChecker::isValid on the same states.
+//
+//   build/benchmarks/bench_sphere_checker --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// Sets of 4096 states (uniform in the joint limits, seed 42): `free` (FCL-free), `colliding` (FCL-colliding),
+// `random` (as drawn, about 80 % free). Every benchmark reports ns_per_config, the time of one configuration
+// (Google Benchmark prints it in seconds with an SI prefix: "25.1n" = 25.1 ns).
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "puma_blocks/collision/collision_checker.h"
+#include "puma_blocks/collision/sphere_checker.h"
+#include "puma_blocks/common/data_paths.h"
+#include "puma_blocks/model/robot_model.h"
+#include "puma_blocks/scenario/scenario.h"
+
+namespace {
+
+using namespace puma_blocks;
+
+constexpr std::size_t kSetSize = 4096;
+
+struct Fixture {
+  std::shared_ptr<const RobotModel> robot;
+  std::unique_ptr<CollisionChecker> checker;
+  std::unique_ptr<SphereChecker> scalar, avx2;
+  std::vector<JointVector> sets[3];  // free, colliding, random
+
+  Fixture() {
+    robot = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(defaultUrdfPath()));
+    const Scenario s = loadScenario(dataPath("scenarios/seed-5-two-stacks.yaml"));
+    checker = std::make_unique<CollisionChecker>(
+        robot, s, WorldState::initial(s), SelfCollisionMatrix::load(SelfCollisionMatrix::defaultPath(), *robot));
+    scalar = std::make_unique<SphereChecker>(*checker, SphereChecker::Kernel::Scalar);
+    if (SphereChecker::avx2Supported()) avx2 = std::make_unique<SphereChecker>(*checker, SphereChecker::Kernel::Avx2);
+    std::mt19937_64 rng(42);
+    while (sets[0].size() < kSetSize || sets[1].size() < kSetSize || sets[2].size() < kSetSize) {
+      JointVector q{};
+      for (std::size_t j = 0; j < kDof; ++j)
+        q[j] = std::uniform_real_distribution<double>(robot->joints()[j].lower, robot->joints()[j].upper)(rng);
+      if (sets[2].size() < kSetSize) sets[2].push_back(q);
+      auto& set = checker->isValid(q) ? sets[0] : sets[1];
+      if (set.size() < kSetSize) set.push_back(q);
+    }
+  }
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+const char* const kSetNames[] = {"free", "colliding", "random"};
+
+void perConfig(benchmark::State& state, std::size_t configs) {
+  state.counters["ns_per_config"] = benchmark::Counter(static_cast<double>(configs),
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetItemsProcessed(static_cast<std::int64_t>(configs));
+}
+
+const SphereChecker* kernel(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const SphereChecker* c = state.range(0) ? f.avx2.get() : f.scalar.get();
+  if (!c) state.SkipWithError("no AVX2 on this CPU");
+  return c;
+}
+
+// range(0): 0 scalar, 1 AVX2; range(1): the set.
+void BM_SphereBatch(benchmark::State& state) {
+  const SphereChecker* c = kernel(state);
+  if (!c) return;
+  const auto& qs = fixture().sets[state.range(1)];
+  std::unique_ptr<bool[]> out(new bool[qs.size()]);
+  std::size_t n = 0, free = 0;
+  for (auto _ : state) {
+    c->isValidBatch(qs.data(), qs.size(), out.get());
+    benchmark::DoNotOptimize(out.get());
+    benchmark::ClobberMemory();
+    n += qs.size();
+  }
+  for (std::size_t i = 0; i < qs.size(); ++i) free += out[i];
+  state.SetLabel(std::string(kSetNames[state.range(1)]) + (state.range(0) ? " avx2" : " scalar"));
+  state.counters["sphere_free"] = static_cast<double>(free) / static_cast<double>(qs.size());
+  perConfig(state, n);
+}
+
+void BM_SphereSingle(benchmark::State& state) {
+  const SphereChecker* c = kernel(state);
+  if (!c) return;
+  const auto& qs = fixture().sets[state.range(1)];
+  std::size_t i = 0, n = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c->isValid(qs[i]));
+    i = (i + 1) % qs.size();
+    ++n;
+  }
+  state.SetLabel(std::string(kSetNames[state.range(1)]) + (state.range(0) ? " avx2" : " scalar"));
+  perConfig(state, n);
+}
+
+void BM_FclIsValid(benchmark::State& state) {
+  const auto& qs = fixture().sets[state.range(0)];
+  const CollisionChecker& c = *fixture().checker;
+  std::size_t i = 0, n = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c.isValid(qs[i]));
+    i = (i + 1) % qs.size();
+    ++n;
+  }
+  state.SetLabel(kSetNames[state.range(0)]);
+  perConfig(state, n);
+}
+
+BENCHMARK(BM_SphereBatch)->ArgsProduct({{0, 1}, {0, 1, 2}});
+BENCHMARK(BM_SphereSingle)->ArgsProduct({{0, 1}, {0, 1, 2}});
+BENCHMARK(BM_FclIsValid)->DenseRange(0, 2);
+
+}  // namespace
+
+BENCHMARK_MAIN();

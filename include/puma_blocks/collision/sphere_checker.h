@@ -1,0 +1,72 @@
+#pragma once
+// A vectorised, conservative validity check: the arm (and a held block) as spheres, tested W configurations at a
+// time in structure-of-arrays form (8 floats per AVX2 register) against the world's boxes and cylinders and
+// against each other. "Free" here implies free for the CollisionChecker it is built from; "colliding" may be a
+// false alarm where the spheres stick out of a shape (callers confirm those with the exact checker).
+
+#include <cstddef>
+#include <memory>
+
+#include "puma_blocks/collision/collision_checker.h"
+#include "puma_blocks/common/types.h"
+
+namespace puma_blocks {
+
+/// \brief Sphere-model validity checker built from a CollisionChecker. Immutable after construction.
+///
+/// It tests what the checker tests: the same robot, world objects (table, obstacles, blocks), held block, the
+/// self pairs its SelfCollisionMatrix leaves enabled, minus its allowed contacts, with its paddings (each world
+/// object's own, and the self padding). Every collision primitive is covered by spheres holding it
+/// (collision_detail::sphereCover); a sphere is tested against the world objects exactly (sphere-box and
+/// sphere-cylinder distance). A self pair tests the spheres of one shape (the one with the smaller bound)
+/// against the other shape itself, exactly, in that shape's frame: only one side's spheres stick out, which
+/// matters for the pairs that stay millimetres apart (the wrist cylinder and the forearm's end). Cheaper
+/// tests go first and gate the exact ones: a box around the blocks; each shape's bounding sphere, then its
+/// world-axis bounding box, against each object's box; a sphere per run of up to six neighbouring spheres.
+/// A self pair whose first side touches is tested the other way round too (the other shape's spheres against
+/// the first shape): each test holds every real contact, so a pair collides only when both say so.
+/// Computed in single precision with a margin (kMargin) added to every test, so that rounding never turns a
+/// colliding configuration into a free one. World objects must be axis-aligned boxes or upright cylinders in
+/// the world frame (as scenarios have them); other scenes throw InputError at construction.
+///
+/// Thread safety: const members may be called concurrently. isValid and isValidBatch allocate nothing.
+class SphereChecker {
+ public:
+  /// Which kernel runs the batches.
+  enum class Kernel {
+    Auto,    ///< AVX2 when the CPU has it (checked once, at construction), else Scalar
+    Scalar,  ///< one configuration at a time, plain float arithmetic
+    Avx2     ///< eight configurations at a time; \throws InputError at construction when the CPU lacks AVX2
+  };
+  /// Added to every distance threshold, metres: covers float rounding of the forward kinematics and tests
+  /// (well under 1e-5 m for the Puma's reach) and libccd's tolerance in the exact checker.
+  static constexpr double kMargin = 5e-5;
+
+  explicit SphereChecker(const CollisionChecker& checker, Kernel kernel = Kernel::Auto);
+  ~SphereChecker();
+  SphereChecker(SphereChecker&&) noexcept;
+  SphereChecker& operator=(SphereChecker&&) noexcept;
+
+  /// False when some sphere touches something it is checked against (or the checker's fixed links collide
+  /// with the world, or q is not finite, or some |q_j| > 1e4 rad); true implies CollisionChecker::isValid(q).
+  /// Joint limits are not checked here, as in CollisionChecker::isValid. Allocation-free.
+  bool isValid(const JointVector& q) const;
+  /// valid[i] = isValid(qs[i]) for i < count, computed in batches of lanes() configurations. The answers do
+  /// not depend on the kernel or on the batch a configuration shares. Allocation-free.
+  void isValidBatch(const JointVector* qs, std::size_t count, bool* valid) const;
+
+  /// The kernel in use (Scalar or Avx2).
+  Kernel kernel() const;
+  /// Configurations per batch of that kernel: 8 (AVX2) or 1.
+  std::size_t lanes() const;
+  /// Whether this CPU runs the AVX2 kernel.
+  static bool avx2Supported();
+  /// Spheres covering the arm and the held block (the bounding spheres not counted).
+  std::size_t sphereCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace puma_blocks

@@ -1,0 +1,363 @@
+// The sphere checker: the CollisionChecker's shapes and pairs, read once from its insides, turned into spheres
+// and single-precision constants; each batch runs forward kinematics and the sphere tests in
+// structure-of-arrays form (sphere_kernel.inc), compiled twice: plain floats and AVX2, chosen at run time.
+
+#include "puma_blocks/collision/sphere_checker.h"
+
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "checker_impl.h"
+#include "sphere_model.h"
+
+namespace puma_blocks {
+
+namespace sphere_detail {
+
+// A link frame of the forward kinematics (links 0 .. frame_count - 1 of the model), as constants.
+struct SphereLink {
+  int parent = -1;
+  int joint = -1;
+  float rotation[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // joint origin (the root: base * origin, world frame), row major
+  float translation[3] = {0, 0, 0};
+  bool permutation = false;  // rotation's column c is +/- column perm_axis[c] of the identity
+  int perm_axis[3] = {0, 1, 2};
+  bool perm_negate[3] = {false, false, false};
+  bool z_axis = true;        // joint axis = local z; else Rodrigues: rotation A + cos B + sin C
+  float axis_a[9] = {}, axis_b[9] = {}, axis_c[9] = {};
+};
+
+// A world object in the world frame: an axis-aligned box (half edges) or an upright cylinder (half = radius,
+// radius, half length); padding = its padding plus SphereChecker::kMargin.
+struct SphereObject {
+  bool cylinder = false;
+  bool clustered = false;  // a block: inside the cluster box of the shapes testing it (the blocks stand together)
+  float centre[3] = {0, 0, 0};
+  float half[3] = {0, 0, 0};
+  float padding = 0.0f;
+  float rounding = 0.0f;  // a sphere: a point (half 0) rounded by its radius
+};
+
+struct Sphere {
+  float centre[3] = {0, 0, 0};  // in the frame of its shape's link
+  float radius = 0.0f;
+};
+
+// A run of consecutive spheres of a shape (neighbours in its grid) with a sphere holding them, tested first.
+struct SphereGroup {
+  float centre[3] = {0, 0, 0};  // in the frame of the shape's link
+  float radius = 0.0f;
+  std::uint32_t begin = 0, end = 0;
+};
+// Most spheres in one group.
+constexpr std::uint32_t kGroupSize = 6;
+
+struct SphereShape {
+  int frame = 0;
+  float centre[3] = {0, 0, 0};  // the primitive's centre in its frame
+  float bound = 0.0f;           // holds all its spheres about the centre (plus a rounding allowance)
+  std::uint32_t sphere_begin = 0, sphere_end = 0;
+  std::uint32_t group_begin = 0, group_end = 0;  // SphereModel::groups[begin .. end); one group: no group test
+  std::uint32_t world_begin = 0, world_end = 0;  // its world objects: SphereModel::world[begin .. end)
+  bool has_cluster = false;
+  SphereObject cluster;  // a box around its clustered objects, each grown by its padding
+  SphereObject exact;    // the primitive itself, centred on its centre, in its own frame (self pairs)
+  float box_half[3] = {0, 0, 0};  // half edges of the box holding the primitive (its frame), plus kRounding
+  bool turned = false;   // its own frame is turned from its link's: by `rotation` (row major)
+  float rotation[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+};
+
+// A self pair: the spheres of one shape against the exact other shape (the one with the smaller bound gives the
+// spheres: the tighter test), so only one side's spheres stick out.
+struct SelfPair {
+  std::uint16_t spheres = 0, exact = 0;
+  float padding = 0.0f;  // self padding plus kMargin
+};
+
+struct SphereModel {
+  std::vector<SphereLink> links;
+  std::vector<SphereShape> shapes;
+  std::vector<Sphere> spheres;
+  std::vector<SphereGroup> groups;
+  std::vector<SphereObject> objects;
+  std::vector<std::uint16_t> world;  // object indices, grouped by shape
+  std::vector<SelfPair> self;
+};
+
+// Configurations the kernel takes: finite, and small enough for its argument reduction; others are reported
+// colliding (never wrongly free).
+inline bool usable(const JointVector& q) {
+  bool ok = true;
+  for (const double v : q) ok &= std::abs(v) <= 1e4;  // false for NaN
+  return ok;
+}
+
+namespace scalar {
+struct Ops {
+  using F = float;
+  using M = bool;
+  static constexpr std::size_t kLanes = 1;
+  static F set(float v) { return v; }
+  static F add(F a, F b) { return a + b; }
+  static F sub(F a, F b) { return a - b; }
+  static F mul(F a, F b) { return a * b; }
+  static F max(F a, F b) { return a < b ? b : a; }
+  static F abs(F a) { return std::fabs(a); }
+  static F neg(F a) { return -a; }
+  static F sqrt(F a) { return std::sqrt(a); }
+  static M le(F a, F b) { return a <= b; }
+  static F select(M m, F a, F b) { return m ? a : b; }
+  static M none() { return false; }
+  static M both(M a, M b) { return a && b; }
+  static M either(M a, M b) { return a || b; }
+  static M butNot(M a, M b) { return a && !b; }
+  static bool any(M m) { return m; }
+  static bool all(M m) { return m; }
+  static bool lane(M m, std::size_t) { return m; }
+  static void reduce(const double* q, F& r, M& swap, M& neg_s, M& neg_c) {
+    // Rounds to the nearest integer, ties to even, as vroundpd does (|q| <= 1e4 here); std::nearbyint is a
+    // libm call without SSE4.1.
+    constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
+    const double k = (q[0] * 0.63661977236758134308 + kRound) - kRound;
+    r = static_cast<float>(q[0] - k * 1.57079632679489661923);
+    const int n = static_cast<int>(k);
+    swap = (n & 1) != 0;
+    neg_s = (n & 2) != 0;
+    neg_c = ((n + 1) & 2) != 0;
+  }
+};
+#include "sphere_kernel.inc"
+}  // namespace scalar
+
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+struct Ops {
+  using F = __m256;
+  using M = __m256;
+  static constexpr std::size_t kLanes = 8;
+  static F set(float v) { return _mm256_set1_ps(v); }
+  static F add(F a, F b) { return _mm256_add_ps(a, b); }
+  static F sub(F a, F b) { return _mm256_sub_ps(a, b); }
+  static F mul(F a, F b) { return _mm256_mul_ps(a, b); }
+  // (a < b ? b : a), as the scalar max: vmaxps returns its second operand unless the first is larger.
+  static F max(F a, F b) { return _mm256_max_ps(b, a); }
+  static F abs(F a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
+  static F neg(F a) { return _mm256_xor_ps(_mm256_set1_ps(-0.0f), a); }
+  static F sqrt(F a) { return _mm256_sqrt_ps(a); }
+  static M le(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ); }
+  static F select(M m, F a, F b) { return _mm256_blendv_ps(b, a, m); }
+  static M none() { return _mm256_setzero_ps(); }
+  static M both(M a, M b) { return _mm256_and_ps(a, b); }
+  static M either(M a, M b) { return _mm256_or_ps(a, b); }
+  static M butNot(M a, M b) { return _mm256_andnot_ps(b, a); }
+  static bool any(M m) { return _mm256_movemask_ps(m) != 0; }
+  static bool all(M m) { return _mm256_movemask_ps(m) == 0xff; }
+  static bool lane(M m, std::size_t l) { return (_mm256_movemask_ps(m) >> l) & 1; }
+  static void reduce(const double* q, F& r, M& swap, M& neg_s, M& neg_c) {
+    const __m256d two_over_pi = _mm256_set1_pd(0.63661977236758134308), half_pi = _mm256_set1_pd(1.57079632679489661923);
+    __m128 rr[2];
+    __m128i nn[2];
+    for (int h = 0; h < 2; ++h) {
+      const __m256d x = _mm256_loadu_pd(q + 4 * h);
+      const __m256d k = _mm256_round_pd(_mm256_mul_pd(x, two_over_pi), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+      rr[h] = _mm256_cvtpd_ps(_mm256_sub_pd(x, _mm256_mul_pd(k, half_pi)));
+      nn[h] = _mm256_cvtpd_epi32(k);
+    }
+    r = _mm256_set_m128(rr[1], rr[0]);
+    const __m256i n = _mm256_set_m128i(nn[1], nn[0]);
+    const __m256i one = _mm256_set1_epi32(1), two = _mm256_set1_epi32(2);
+    swap = _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(n, one), one));
+    neg_s = _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(n, two), two));
+    neg_c = _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_add_epi32(n, one), two), two));
+  }
+};
+#include "sphere_kernel.inc"
+}  // namespace avx2
+#pragma GCC pop_options
+
+using BatchKernel = void (*)(const SphereModel&, const JointVector*, std::size_t, bool*);
+
+void storeMatrix(const Eigen::Matrix3d& r, float* out) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out[3 * i + j] = static_cast<float>(r(i, j));
+}
+void storeVector(const Eigen::Vector3d& v, float* out) {
+  for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(v[i]);
+}
+
+}  // namespace sphere_detail
+
+using namespace sphere_detail;
+
+struct SphereChecker::Impl {
+  SphereModel model;
+  bool static_collision = false;
+  Kernel kernel = Kernel::Scalar;
+  BatchKernel run = nullptr;
+};
+
+bool SphereChecker::avx2Supported() {
+  static const bool supported = __builtin_cpu_supports("avx2");
+  return supported;
+}
+
+SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : impl_(std::make_unique<Impl>()) {
+  const CollisionChecker::Impl& c = *checker.impl_;
+  SphereModel& m = impl_->model;
+  const RobotModel& robot = *c.robot;
+  impl_->static_collision = !c.static_collisions.empty();
+  // Coordinates rounded to float are off by about 1e-7 m here; the bounds take 1e-5 m more to be safe.
+  constexpr double kRounding = 1e-5;
+
+  for (std::size_t i = 0; i < c.frame_count; ++i) {
+    const Link& l = robot.links()[i];
+    SphereLink s;
+    s.parent = l.parent;
+    s.joint = l.joint;
+    const Pose origin = l.parent < 0 ? Pose(c.base * l.joint_origin) : l.joint_origin;
+    storeMatrix(origin.linear(), s.rotation);
+    storeVector(origin.translation(), s.translation);
+    s.permutation = l.parent >= 0 && l.origin_is_permutation;
+    for (int k = 0; k < 3; ++k) {
+      s.perm_axis[k] = l.origin_axis[static_cast<std::size_t>(k)];
+      s.perm_negate[k] = l.origin_sign[static_cast<std::size_t>(k)] < 0.0;
+    }
+    s.z_axis = l.axis.z() == 1.0;
+    if (!s.z_axis) {
+      const Eigen::Vector3d a = l.axis.normalized();
+      const Eigen::Matrix3d aa = a * a.transpose();
+      Eigen::Matrix3d cross;
+      cross << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+      storeMatrix(aa, s.axis_a);
+      storeMatrix(Eigen::Matrix3d(Eigen::Matrix3d::Identity() - aa), s.axis_b);
+      storeMatrix(cross, s.axis_c);
+    }
+    m.links.push_back(s);
+  }
+
+  for (const WorldShape& w : c.fixed_world) {
+    const Pose pose = c.base * w.pose;
+    if (!pose.linear().isIdentity(1e-9))
+      throw InputError("SphereChecker", w.name, "is turned in the world frame; only axis-aligned objects are supported");
+    SphereObject o;
+    o.cylinder = w.primitive.type == Geometry::Type::Cylinder;
+    if (w.primitive.type == Geometry::Type::Sphere)
+      throw InputError("SphereChecker", w.name, "is a sphere; world objects must be boxes or cylinders");
+    o.clustered = w.id.kind == ObjectId::Kind::Block;
+    storeVector(pose.translation(), o.centre);
+    storeVector(halfExtent(w.primitive), o.half);
+    o.padding = static_cast<float>(w.padding + kMargin);
+    m.objects.push_back(o);
+  }
+
+  std::size_t pair = 0;
+  for (std::size_t i = 0; i < c.moving.size(); ++i) {
+    const MovingShape& ms = c.moving[i];
+    SphereShape s;
+    s.frame = ms.frame;
+    storeVector(ms.origin.translation(), s.centre);
+    s.sphere_begin = static_cast<std::uint32_t>(m.spheres.size());
+    const std::vector<collision_detail::CoverSphere> cover = collision_detail::sphereCover(ms.primitive);
+    for (const collision_detail::CoverSphere& b : cover) {
+      Sphere sp;
+      storeVector(Eigen::Vector3d(ms.origin * b.centre), sp.centre);
+      sp.radius = static_cast<float>(b.radius);
+      m.spheres.push_back(sp);
+    }
+    s.sphere_end = static_cast<std::uint32_t>(m.spheres.size());
+    s.group_begin = static_cast<std::uint32_t>(m.groups.size());
+    {
+      const std::uint32_t n = s.sphere_end - s.sphere_begin, count = (n + kGroupSize - 1) / kGroupSize;
+      for (std::uint32_t g = 0; g < count; ++g) {
+        SphereGroup group;
+        group.begin = s.sphere_begin + g * n / count;
+        group.end = s.sphere_begin + (g + 1) * n / count;
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+        for (std::uint32_t i = group.begin; i < group.end; ++i) {
+          const Eigen::Vector3d c = ms.origin * cover[i - s.sphere_begin].centre;
+          lo = lo.cwiseMin(c);
+          hi = hi.cwiseMax(c);
+        }
+        const Eigen::Vector3d centre = 0.5 * (lo + hi);
+        double radius = 0.0;
+        for (std::uint32_t i = group.begin; i < group.end; ++i)
+          radius = std::max(radius, (ms.origin * cover[i - s.sphere_begin].centre - centre).norm() +
+                                        cover[i - s.sphere_begin].radius);
+        storeVector(centre, group.centre);
+        group.radius = static_cast<float>(radius + kRounding);
+        m.groups.push_back(group);
+      }
+    }
+    s.group_end = static_cast<std::uint32_t>(m.groups.size());
+    s.bound = static_cast<float>(collision_detail::coverBound(cover) + kRounding);
+    s.exact.cylinder = ms.primitive.type == Geometry::Type::Cylinder;
+    if (ms.primitive.type == Geometry::Type::Sphere) s.exact.rounding = static_cast<float>(ms.primitive.size.x());
+    else storeVector(halfExtent(ms.primitive), s.exact.half);
+    storeVector(halfExtent(ms.primitive) + Eigen::Vector3d::Constant(kRounding), s.box_half);
+    s.turned = ms.origin_turned;
+    storeMatrix(ms.origin.linear(), s.rotation);
+    s.world_begin = static_cast<std::uint32_t>(m.world.size());
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (; pair < c.world_pairs.size() && c.world_pairs[pair].a == i; ++pair) {
+      const std::uint16_t k = c.world_pairs[pair].b;
+      m.world.push_back(k);
+      if (!m.objects[k].clustered) continue;
+      const WorldShape& w = c.fixed_world[k];
+      const Eigen::Vector3d centre = (c.base * w.pose).translation();
+      const Eigen::Vector3d half = halfExtent(w.primitive) + Eigen::Vector3d::Constant(w.padding + kMargin + kRounding);
+      lo = lo.cwiseMin(centre - half);
+      hi = hi.cwiseMax(centre + half);
+      s.has_cluster = true;
+    }
+    s.world_end = static_cast<std::uint32_t>(m.world.size());
+    if (s.has_cluster) {
+      storeVector(Eigen::Vector3d(0.5 * (lo + hi)), s.cluster.centre);
+      storeVector(Eigen::Vector3d(0.5 * (hi - lo)), s.cluster.half);
+    }
+    m.shapes.push_back(s);
+  }
+  if (pair != c.world_pairs.size()) throw InputError("SphereChecker", "world pairs", "are not grouped by shape");
+  for (const ShapePair& p : c.self_pairs) {
+    SelfPair s;
+    const bool a_spheres = m.shapes[p.a].bound <= m.shapes[p.b].bound;
+    s.spheres = a_spheres ? p.a : p.b;
+    s.exact = a_spheres ? p.b : p.a;
+    s.padding = static_cast<float>(c.self_padding + kMargin);
+    m.self.push_back(s);
+  }
+
+  if (kernel == Kernel::Auto) kernel = avx2Supported() ? Kernel::Avx2 : Kernel::Scalar;
+  if (kernel == Kernel::Avx2 && !avx2Supported())
+    throw InputError("SphereChecker", "kernel", "is AVX2, which this CPU does not support");
+  impl_->kernel = kernel;
+  impl_->run = kernel == Kernel::Avx2 ? &avx2::validBatch : &scalar::validBatch;
+}
+
+SphereChecker::~SphereChecker() = default;
+SphereChecker::SphereChecker(SphereChecker&&) noexcept = default;
+SphereChecker& SphereChecker::operator=(SphereChecker&&) noexcept = default;
+
+bool SphereChecker::isValid(const JointVector& q) const {
+  bool valid = false;
+  isValidBatch(&q, 1, &valid);
+  return valid;
+}
+
+void SphereChecker::isValidBatch(const JointVector* qs, std::size_t count, bool* valid) const {
+  if (impl_->static_collision) {
+    std::fill(valid, valid + count, false);
+    return;
+  }
+  impl_->run(impl_->model, qs, count, valid);
+}
+
+SphereChecker::Kernel SphereChecker::kernel() const { return impl_->kernel; }
+std::size_t SphereChecker::lanes() const { return impl_->kernel == Kernel::Avx2 ? avx2::W : scalar::W; }
+std::size_t SphereChecker::sphereCount() const { return impl_->model.spheres.size(); }
+
+}  // namespace puma_blocks

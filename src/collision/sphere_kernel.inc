@@ -1,0 +1,287 @@
+// The SphereChecker's kernel, written once against an `Ops` type (a float vector F of Ops::kLanes lanes and its
+// mask M) and included twice by sphere_checker.cpp: once for plain floats (one lane) and once inside a region
+// compiled for AVX2 (eight lanes). Every lane goes through the same IEEE operations in the same order (products
+// and sums only, never fused: neither compilation has FMA enabled), and no lane's answer depends on another's:
+// each level of the hierarchy (cluster box, bounding sphere, bounding box, sphere group, spheres) is ANDed into
+// the answer, and the skips only skip work that cannot change an undecided lane. So both kernels give
+// identical answers.
+// No include guard: meant to be included more than once, inside a namespace that defines `Ops`.
+
+using F = Ops::F;
+using M = Ops::M;
+constexpr std::size_t W = Ops::kLanes;
+
+// sin and cos of W angles: reduction by pi/2 in double (Ops::reduce), then cephes' single-precision
+// polynomials on [-pi/4, pi/4] (absolute error about 1e-7).
+inline void sinCos(const double* q, F& s, F& c) {
+  F r;
+  M swap, neg_s, neg_c;
+  Ops::reduce(q, r, swap, neg_s, neg_c);
+  const F r2 = Ops::mul(r, r);
+  F ps = Ops::add(Ops::set(8.3321608736e-3f), Ops::mul(r2, Ops::set(-1.9515295891e-4f)));
+  ps = Ops::add(Ops::set(-1.6666654611e-1f), Ops::mul(r2, ps));
+  ps = Ops::add(r, Ops::mul(Ops::mul(r, r2), ps));
+  F pc = Ops::add(Ops::set(-1.388731625493765e-3f), Ops::mul(r2, Ops::set(2.443315711809948e-5f)));
+  pc = Ops::add(Ops::set(4.166664568298827e-2f), Ops::mul(r2, pc));
+  pc = Ops::add(Ops::sub(Ops::set(1.0f), Ops::mul(Ops::set(0.5f), r2)), Ops::mul(Ops::mul(r2, r2), pc));
+  s = Ops::select(swap, pc, ps);
+  c = Ops::select(swap, ps, pc);
+  s = Ops::select(neg_s, Ops::neg(s), s);
+  c = Ops::select(neg_c, Ops::neg(c), c);
+}
+
+struct Frame {
+  F r[9];  // rotation, row major
+  F t[3];
+};
+
+// p = frame * local (local a constant point).
+inline void transform(const Frame& f, const float* local, F* p) {
+  const F x = Ops::set(local[0]), y = Ops::set(local[1]), z = Ops::set(local[2]);
+  for (int i = 0; i < 3; ++i)
+    p[i] = Ops::add(f.t[i], Ops::add(Ops::add(Ops::mul(f.r[3 * i], x), Ops::mul(f.r[3 * i + 1], y)),
+                                     Ops::mul(f.r[3 * i + 2], z)));
+}
+
+// Whether a point comes within `reach` of a world object (exact distance to a box or an upright cylinder; with
+// `as_box`, to the cylinder's bounding box: a superset).
+inline M near(const F* p, const SphereObject& o, float reach, bool as_box = false) {
+  const F dx = Ops::sub(p[0], Ops::set(o.centre[0]));
+  const F dy = Ops::sub(p[1], Ops::set(o.centre[1]));
+  const F dz = Ops::sub(p[2], Ops::set(o.centre[2]));
+  const F zero = Ops::set(0.0f);
+  const F ez = Ops::max(Ops::sub(Ops::abs(dz), Ops::set(o.half[2])), zero);
+  F d2;
+  if (o.cylinder && !as_box) {
+    const F radial = Ops::max(Ops::sub(Ops::sqrt(Ops::add(Ops::mul(dx, dx), Ops::mul(dy, dy))), Ops::set(o.half[0])), zero);
+    d2 = Ops::add(Ops::mul(radial, radial), Ops::mul(ez, ez));
+  } else {
+    const F ex = Ops::max(Ops::sub(Ops::abs(dx), Ops::set(o.half[0])), zero);
+    const F ey = Ops::max(Ops::sub(Ops::abs(dy), Ops::set(o.half[1])), zero);
+    d2 = Ops::add(Ops::add(Ops::mul(ex, ex), Ops::mul(ey, ey)), Ops::mul(ez, ez));
+  }
+  const float r = reach + o.rounding;
+  return Ops::le(d2, Ops::set(r * r));
+}
+
+// Half edges of the world-axis box around shape s (its primitive's box turned by its pose).
+inline void shapeExtent(const Frame& f, const SphereShape& s, F* extent) {
+  F rot[9];
+  if (s.turned) {
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k)
+        rot[3 * r + k] = Ops::add(Ops::add(Ops::mul(f.r[3 * r], Ops::set(s.rotation[k])),
+                                           Ops::mul(f.r[3 * r + 1], Ops::set(s.rotation[3 + k]))),
+                                  Ops::mul(f.r[3 * r + 2], Ops::set(s.rotation[6 + k])));
+  } else {
+    for (int k = 0; k < 9; ++k) rot[k] = f.r[k];
+  }
+  const float* h = s.box_half;
+  for (int r = 0; r < 3; ++r)
+    extent[r] = Ops::add(Ops::add(Ops::mul(Ops::abs(rot[3 * r]), Ops::set(h[0])), Ops::mul(Ops::abs(rot[3 * r + 1]), Ops::set(h[1]))),
+                         Ops::mul(Ops::abs(rot[3 * r + 2]), Ops::set(h[2])));
+}
+
+// Whether the box about `c` with half edges `extent` comes within the object's padding of its bounding box.
+inline M boxesNear(const F* c, const F* extent, const SphereObject& o) {
+  const F zero = Ops::set(0.0f);
+  F d2 = zero;
+  for (int k = 0; k < 3; ++k) {
+    const F gap = Ops::max(Ops::sub(Ops::sub(Ops::abs(Ops::sub(c[k], Ops::set(o.centre[k]))), extent[k]), Ops::set(o.half[k])), zero);
+    d2 = Ops::add(d2, Ops::mul(gap, gap));
+  }
+  return Ops::le(d2, Ops::set(o.padding * o.padding));
+}
+
+inline M within(const F* a, const F* b, float reach) {
+  const F dx = Ops::sub(a[0], b[0]), dy = Ops::sub(a[1], b[1]), dz = Ops::sub(a[2], b[2]);
+  const F d2 = Ops::add(Ops::add(Ops::mul(dx, dx), Ops::mul(dy, dy)), Ops::mul(dz, dz));
+  return Ops::le(d2, Ops::set(reach * reach));
+}
+
+// The centres of group g's spheres of shape s, into out[sphere - s.sphere_begin].
+inline void groupCentres(const SphereModel& m, const Frame* frames, const SphereShape& s, const SphereGroup& g,
+                         F (*out)[3]) {
+  const Frame& f = frames[s.frame];
+  for (std::uint32_t i = g.begin; i < g.end; ++i) transform(f, m.spheres[i].centre, out[i - s.sphere_begin]);
+}
+
+// The answers for W configurations: bit l of the result set when configuration l collides (spheres).
+inline M collides(const SphereModel& m, const double (*q)[W]) {
+  // Forward kinematics of the frames the shapes hang from, W configurations at once.
+  F sq[kDof], cq[kDof];
+  for (std::size_t j = 0; j < kDof; ++j) sinCos(q[j], sq[j], cq[j]);
+  Frame frames[RobotModel::kMaxLinks];
+  for (std::size_t i = 0; i < m.links.size(); ++i) {
+    const SphereLink& l = m.links[i];
+    Frame& f = frames[i];
+    if (l.parent < 0) {
+      for (int k = 0; k < 9; ++k) f.r[k] = Ops::set(l.rotation[k]);
+      for (int k = 0; k < 3; ++k) f.t[k] = Ops::set(l.translation[k]);
+    } else {
+      const Frame& p = frames[l.parent];
+      transform(p, l.translation, f.t);
+      if (l.permutation) {
+        for (int c = 0; c < 3; ++c)
+          for (int r = 0; r < 3; ++r) {
+            const F v = p.r[3 * r + l.perm_axis[c]];
+            f.r[3 * r + c] = l.perm_negate[c] ? Ops::neg(v) : v;
+          }
+      } else {
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c)
+            f.r[3 * r + c] = Ops::add(Ops::add(Ops::mul(p.r[3 * r], Ops::set(l.rotation[c])),
+                                               Ops::mul(p.r[3 * r + 1], Ops::set(l.rotation[3 + c]))),
+                                      Ops::mul(p.r[3 * r + 2], Ops::set(l.rotation[6 + c])));
+      }
+    }
+    if (l.joint < 0) continue;
+    const F s = sq[l.joint], c = cq[l.joint];
+    if (l.z_axis) {  // R * Rz(q): columns 0 and 1 turn
+      for (int r = 0; r < 3; ++r) {
+        const F x = f.r[3 * r], y = f.r[3 * r + 1];
+        f.r[3 * r] = Ops::add(Ops::mul(c, x), Ops::mul(s, y));
+        f.r[3 * r + 1] = Ops::sub(Ops::mul(c, y), Ops::mul(s, x));
+      }
+    } else {  // R * (A + cos B + sin C), Rodrigues' formula
+      F rot[9];
+      for (int k = 0; k < 9; ++k)
+        rot[k] = Ops::add(Ops::add(Ops::set(l.axis_a[k]), Ops::mul(c, Ops::set(l.axis_b[k]))),
+                          Ops::mul(s, Ops::set(l.axis_c[k])));
+      F out[9];
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k)
+          out[3 * r + k] = Ops::add(Ops::add(Ops::mul(f.r[3 * r], rot[k]), Ops::mul(f.r[3 * r + 1], rot[3 + k])),
+                                    Ops::mul(f.r[3 * r + 2], rot[6 + k]));
+      for (int k = 0; k < 9; ++k) f.r[k] = out[k];
+    }
+  }
+  F centre[checker_detail::kMaxMovingShapes][3];
+  for (std::size_t i = 0; i < m.shapes.size(); ++i) transform(frames[m.shapes[i].frame], m.shapes[i].centre, centre[i]);
+
+  F a[collision_detail::kMaxSpheresPerShape][3];
+  M hit = Ops::none();
+  // The shapes against the world.
+  for (std::size_t i = 0; i < m.shapes.size(); ++i) {
+    const SphereShape& s = m.shapes[i];
+    if (s.world_begin == s.world_end) continue;
+    const M cluster = s.has_cluster ? near(centre[i], s.cluster, s.bound) : Ops::none();
+    const bool grouped = s.group_end - s.group_begin > 1;
+    bool boxed = false;
+    F extent[3];
+    std::uint32_t placed = 0, group_placed = 0;  // bit g: group g's sphere centres, its own centre computed
+    F group_centre[collision_detail::kMaxSpheresPerShape][3];
+    for (std::uint32_t k = s.world_begin; k < s.world_end; ++k) {
+      const SphereObject& o = m.objects[m.world[k]];
+      if (o.clustered && !Ops::any(Ops::butNot(cluster, hit))) continue;
+      // The bounding sphere against the object's bounding box (a cylinder's too: no square root here).
+      M bound = near(centre[i], o, s.bound + o.padding, true);
+      if (o.clustered) bound = Ops::both(bound, cluster);
+      if (!Ops::any(Ops::butNot(bound, hit))) continue;
+      // The shape's own box (turned), through its world bounding box, against the object's box: much tighter
+      // than the bounding sphere for the long links.
+      if (!boxed) {
+        shapeExtent(frames[s.frame], s, extent);
+        boxed = true;
+      }
+      bound = Ops::both(bound, boxesNear(centre[i], extent, o));
+      if (!Ops::any(Ops::butNot(bound, hit))) continue;
+      M spheres = Ops::none();
+      for (std::uint32_t gi = s.group_begin; gi < s.group_end; ++gi) {
+        const SphereGroup& g = m.groups[gi];
+        const std::uint32_t bit = std::uint32_t{1} << (gi - s.group_begin);
+        M gate = bound;
+        if (grouped) {
+          if (!(group_placed & bit)) transform(frames[s.frame], g.centre, group_centre[gi - s.group_begin]);
+          group_placed |= bit;
+          gate = Ops::both(bound, near(group_centre[gi - s.group_begin], o, g.radius + o.padding, true));
+          if (!Ops::any(Ops::butNot(gate, hit))) continue;
+        }
+        if (!(placed & bit)) groupCentres(m, frames, s, g, a);
+        placed |= bit;
+        M touch = Ops::none();
+        for (std::uint32_t n = g.begin; n < g.end; ++n)
+          touch = Ops::either(touch, near(a[n - s.sphere_begin], o, m.spheres[n].radius + o.padding));
+        spheres = Ops::either(spheres, Ops::both(gate, touch));
+      }
+      hit = Ops::either(hit, spheres);
+      if (Ops::all(hit)) return hit;
+    }
+  }
+  // The self pairs: one shape's spheres, moved into the other's frame, against it; where they touch, the other
+  // shape's spheres against the first. Each test holds every real contact, so both must report one.
+  const auto side = [&](std::size_t spheres_of, std::size_t exact, float padding, M gate) -> M {
+    const SphereShape& ss = m.shapes[spheres_of];
+    const SphereShape& se = m.shapes[exact];
+    // The exact shape's rotation (columns: its axes in the world).
+    const Frame& fe = frames[se.frame];
+    F rot[9];
+    if (se.turned) {
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k)
+          rot[3 * r + k] = Ops::add(Ops::add(Ops::mul(fe.r[3 * r], Ops::set(se.rotation[k])),
+                                             Ops::mul(fe.r[3 * r + 1], Ops::set(se.rotation[3 + k]))),
+                                    Ops::mul(fe.r[3 * r + 2], Ops::set(se.rotation[6 + k])));
+    } else {
+      for (int k = 0; k < 9; ++k) rot[k] = fe.r[k];
+    }
+    const F* ce = centre[exact];
+    const auto local = [&](const F* x, F* out) {
+      const F d[3] = {Ops::sub(x[0], ce[0]), Ops::sub(x[1], ce[1]), Ops::sub(x[2], ce[2])};
+      for (int k = 0; k < 3; ++k)
+        out[k] = Ops::add(Ops::add(Ops::mul(rot[k], d[0]), Ops::mul(rot[3 + k], d[1])), Ops::mul(rot[6 + k], d[2]));
+    };
+    // The bounding sphere against the exact shape's box (the pedestal is too long for a bounding sphere).
+    F lc[3];
+    local(centre[spheres_of], lc);
+    const M close = Ops::both(gate, near(lc, se.exact, ss.bound + padding, true));
+    if (!Ops::any(Ops::butNot(close, hit))) return Ops::none();
+    const bool grouped = ss.group_end - ss.group_begin > 1;
+    M touch = Ops::none();
+    for (std::uint32_t gi = ss.group_begin; gi < ss.group_end; ++gi) {
+      const SphereGroup& g = m.groups[gi];
+      M gate = close;
+      if (grouped) {
+        F gw[3], gl[3];
+        transform(frames[ss.frame], g.centre, gw);
+        local(gw, gl);
+        gate = Ops::both(close, near(gl, se.exact, g.radius + padding, true));
+        if (!Ops::any(Ops::butNot(gate, hit))) continue;
+      }
+      groupCentres(m, frames, ss, g, a);
+      M t = Ops::none();
+      for (std::uint32_t i = g.begin; i < g.end; ++i) {
+        F li[3];
+        local(a[i - ss.sphere_begin], li);
+        t = Ops::either(t, near(li, se.exact, m.spheres[i].radius + padding));
+      }
+      touch = Ops::either(touch, Ops::both(gate, t));
+    }
+    return touch;
+  };
+  for (const SelfPair& p : m.self) {
+    const M bound = within(centre[p.spheres], centre[p.exact], m.shapes[p.spheres].bound + m.shapes[p.exact].bound + p.padding);
+    if (!Ops::any(Ops::butNot(bound, hit))) continue;
+    const M first = side(p.spheres, p.exact, p.padding, bound);
+    if (!Ops::any(Ops::butNot(first, hit))) continue;
+    hit = Ops::either(hit, side(p.exact, p.spheres, p.padding, first));
+    if (Ops::all(hit)) return hit;
+  }
+  return hit;
+}
+
+// valid[i] for qs[0 .. count), W at a time; the last batch is filled up with copies of its first configuration.
+inline void validBatch(const SphereModel& m, const JointVector* qs, std::size_t count, bool* valid) {
+  for (std::size_t begin = 0; begin < count; begin += W) {
+    const std::size_t n = std::min(W, count - begin);
+    double q[kDof][W];
+    bool ok[W];
+    for (std::size_t l = 0; l < W; ++l) {
+      const JointVector& x = qs[begin + (l < n ? l : 0)];
+      ok[l] = usable(x);
+      for (std::size_t j = 0; j < kDof; ++j) q[j][l] = ok[l] ? x[j] : 0.0;
+    }
+    const M hit = collides(m, q);
+    for (std::size_t l = 0; l < n; ++l) valid[begin + l] = ok[l] && !Ops::lane(hit, l);
+  }
+}

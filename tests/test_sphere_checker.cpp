@@ -1,0 +1,290 @@
+// SphereChecker: its spheres cover every collision shape (padded too), it never calls free what the FCL checker
+// calls colliding (over a million random states of the seed scenes, with and without a held block and padding),
+// its kernels and its single and batched calls agree bit for bit, and it allocates nothing.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../src/collision/robot_shapes.h"
+#include "../src/collision/sphere_model.h"
+#include "puma_blocks/collision/sphere_checker.h"
+#include "puma_blocks/common/data_paths.h"
+#include "test_collision_support.h"
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define PUMA_BLOCKS_COUNT_ALLOCATIONS 0
+#else
+#define PUMA_BLOCKS_COUNT_ALLOCATIONS 1
+#endif
+
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void __libc_free(void* p);
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+template <typename F>
+long allocationsDuring(F&& f) {
+  allocations = 0;
+  counting = true;
+  f();
+  counting = false;
+  return allocations.load();
+}
+}  // namespace
+
+#if PUMA_BLOCKS_COUNT_ALLOCATIONS
+extern "C" void* malloc(std::size_t size) {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+void* operator new(std::size_t size) {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = __libc_malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { __libc_free(p); }
+void operator delete[](void* p) noexcept { __libc_free(p); }
+void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
+#endif
+
+namespace puma_blocks {
+namespace {
+
+using collision_detail::CoverSphere;
+using collision_detail::Primitive;
+
+// A random point of the primitive (frame: its own): on its surface when `surface`, else uniform inside.
+Eigen::Vector3d pointOf(const Primitive& p, bool surface, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  switch (p.type) {
+    case Geometry::Type::Box: {
+      Eigen::Vector3d x(u(rng), u(rng), u(rng));
+      if (surface) x[static_cast<int>(rng() % 3)] = (rng() & 1) ? 1.0 : -1.0;
+      return x.cwiseProduct(0.5 * p.size);
+    }
+    case Geometry::Type::Cylinder: {
+      const double r = p.size.x(), h = 0.5 * p.size.y();
+      double x, y;
+      do {
+        x = u(rng);
+        y = u(rng);
+      } while (x * x + y * y > 1.0);
+      double z = u(rng);
+      if (surface) {
+        if (rng() & 1) {
+          const double n = std::hypot(x, y);
+          if (n > 0) x /= n, y /= n;
+        } else {
+          z = (rng() & 1) ? 1.0 : -1.0;
+        }
+      }
+      return Eigen::Vector3d(r * x, r * y, h * z);
+    }
+    case Geometry::Type::Sphere: {
+      Eigen::Vector3d x;
+      do x = Eigen::Vector3d(u(rng), u(rng), u(rng)); while (x.squaredNorm() > 1.0 || x.squaredNorm() == 0.0);
+      if (surface) x.normalize();
+      return p.size.x() * x;
+    }
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+// How far `x` is outside the union of the spheres grown by `margin` (<= 0: inside).
+double outside(const std::vector<CoverSphere>& cover, const Eigen::Vector3d& x, double margin) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const CoverSphere& s : cover) best = std::min(best, (x - s.centre).norm() - (s.radius + margin));
+  return best;
+}
+
+TEST(SphereModel, CoversEveryShapeAndTheHeldBlock) {
+  std::vector<std::pair<std::string, Primitive>> shapes;
+  for (const auto& r : collision_detail::robotShapes(*test::puma()))
+    shapes.emplace_back(test::puma()->links()[static_cast<std::size_t>(r.link)].name, r.primitive);
+  const Scenario s = loadScenario(dataPath("scenarios/seed-5-two-stacks.yaml"));
+  shapes.emplace_back("held block", Primitive{Geometry::Type::Cylinder, Eigen::Vector3d(s.block_radius, s.block_height, 0)});
+  ASSERT_GE(shapes.size(), 13u);
+  std::mt19937_64 rng(7);
+  std::size_t total = 0;
+  for (const auto& [name, p] : shapes) {
+    const std::vector<CoverSphere> cover = collision_detail::sphereCover(p);
+    ASSERT_FALSE(cover.empty()) << name;
+    ASSERT_LE(cover.size(), collision_detail::kMaxSpheresPerShape) << name;
+    total += cover.size();
+    for (const double pad : {0.0, 0.005}) {
+      double worst = -std::numeric_limits<double>::infinity();
+      for (int i = 0; i < 20000; ++i) {
+        Eigen::Vector3d x = pointOf(p, i % 2 == 0, rng);
+        // A point of the shape inflated by `pad` (every point within pad of it): pushed up to pad away,
+        // half of them exactly pad.
+        Eigen::Vector3d d;
+        do d = Eigen::Vector3d::Random(); while (d.squaredNorm() > 1.0 || d.squaredNorm() == 0.0);
+        x += pad * (i % 4 < 2 ? d.normalized() : d);
+        worst = std::max(worst, outside(cover, x, pad));
+      }
+      EXPECT_LE(worst, 1e-12) << name << " pad " << pad << ": a point " << worst << " m outside the spheres";
+    }
+    // The spheres hold the cover bound's ball too.
+    EXPECT_GE(collision_detail::coverBound(cover), collision_detail::boundingRadius(p) - 1e-12) << name;
+  }
+  std::printf("sphere model: %zu spheres over %zu shapes\n", total, shapes.size());
+}
+
+struct Case {
+  std::string scene;
+  bool holding;
+  double padding;
+};
+
+std::string describe(const Case& c) {
+  return c.scene + (c.holding ? " holding" : "") + " padding " + std::to_string(c.padding);
+}
+
+CollisionChecker checkerFor(const Case& c) {
+  const Scenario s = loadScenario(dataPath("scenarios/" + c.scene + ".yaml"));
+  WorldState w = WorldState::initial(s);
+  if (c.holding) w.held_block = 0;
+  CollisionOptions o;
+  o.padding = c.padding;
+  return CollisionChecker(test::puma(), s, w, test::shippedMatrix(), o);
+}
+
+const std::vector<Case>& cases() {
+  static const std::vector<Case> all = [] {
+    std::vector<Case> v;
+    for (const char* scene : {"seed-3-scattered", "seed-4-one-stack", "seed-5-two-stacks"})
+      for (const bool holding : {false, true})
+        for (const double padding : {0.0, 0.005}) v.push_back({scene, holding, padding});
+    return v;
+  }();
+  return all;
+}
+
+std::vector<JointVector> randomStates(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<JointVector> qs(n);
+  for (JointVector& q : qs) q = test::randomConfiguration(*test::puma(), rng);
+  return qs;
+}
+
+TEST(SphereChecker, NeverFreeWhereTheExactCheckerCollides) {
+  constexpr std::size_t kTotal = 1'000'000;
+  const std::size_t per_case = kTotal / cases().size() + 1;
+  std::size_t checked = 0, violations = 0, fcl_free = 0, false_alarms = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < cases().size(); ++k) {
+    const Case& c = cases()[k];
+    const CollisionChecker exact = checkerFor(c);
+    const SphereChecker spheres(exact);
+    const std::vector<JointVector> qs = randomStates(per_case, 1000 + k);
+    std::unique_ptr<bool[]> valid(new bool[qs.size()]);
+    spheres.isValidBatch(qs.data(), qs.size(), valid.get());
+    std::size_t case_free = 0, case_alarms = 0, case_violations = 0;
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      const bool free = exact.isValid(qs[i]);
+      case_free += free;
+      case_alarms += free && !valid[i];
+      if (valid[i] && !free) {
+        ++case_violations;
+        ADD_FAILURE() << describe(c) << ": spheres free, FCL colliding at state " << i;
+      }
+    }
+    std::printf("%-40s states %zu  FCL-free %5.1f%%  sphere false alarms %5.2f%% of FCL-free  violations %zu\n",
+                describe(c).c_str(), qs.size(), 100.0 * case_free / qs.size(),
+                case_free ? 100.0 * case_alarms / case_free : 0.0, case_violations);
+    checked += qs.size();
+    fcl_free += case_free;
+    false_alarms += case_alarms;
+    violations += case_violations;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("total: %zu states, %zu FCL-free, false-alarm rate %.3f%% of FCL-free, %zu violations, %.1f s\n",
+              checked, fcl_free, 100.0 * false_alarms / fcl_free, violations, seconds);
+  EXPECT_GE(checked, kTotal);
+  EXPECT_EQ(violations, 0u);
+}
+
+TEST(SphereChecker, KernelsSingleAndBatchedCallsAgree) {
+  if (!SphereChecker::avx2Supported()) GTEST_SKIP() << "this CPU has no AVX2";
+  for (std::size_t k = 0; k < cases().size(); ++k) {
+    const Case& c = cases()[k];
+    const CollisionChecker exact = checkerFor(c);
+    const SphereChecker scalar(exact, SphereChecker::Kernel::Scalar);
+    const SphereChecker avx2(exact, SphereChecker::Kernel::Avx2);
+    EXPECT_EQ(scalar.lanes(), 1u);
+    EXPECT_EQ(avx2.lanes(), 8u);
+    EXPECT_EQ(SphereChecker(exact).kernel(), SphereChecker::Kernel::Avx2);
+    std::vector<JointVector> qs = randomStates(40'003, 77 + k);
+    qs[5][2] = std::numeric_limits<double>::quiet_NaN();
+    qs[6][0] = std::numeric_limits<double>::infinity();
+    qs[7][4] = 1e6;
+    std::unique_ptr<bool[]> a(new bool[qs.size()]), b(new bool[qs.size()]);
+    scalar.isValidBatch(qs.data(), qs.size(), a.get());
+    avx2.isValidBatch(qs.data(), qs.size(), b.get());
+    std::size_t differ = 0, single = 0, free = 0;
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      differ += a[i] != b[i];
+      single += scalar.isValid(qs[i]) != a[i];
+      single += avx2.isValid(qs[i]) != a[i];
+      free += a[i];
+    }
+    EXPECT_EQ(differ, 0u) << describe(c);
+    EXPECT_EQ(single, 0u) << describe(c);
+    EXPECT_GT(free, 0u) << describe(c);
+    EXPECT_FALSE(a[5] || a[6] || a[7] || b[5] || b[6] || b[7]);
+    // Batches that start and end anywhere (the tail batch padded) give the same answers.
+    for (std::size_t begin : {1u, 3u, 9u}) {
+      const std::size_t n = 21;
+      bool out[n];
+      avx2.isValidBatch(qs.data() + begin, n, out);
+      for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(out[i], a[begin + i]) << describe(c) << " " << begin + i;
+    }
+  }
+}
+
+TEST(SphereChecker, FixedLinksInCollisionMakeEverythingColliding) {
+  Case c{"seed-5-two-stacks", false, 0.0};
+  Scenario s = loadScenario(dataPath("scenarios/seed-5-two-stacks.yaml"));
+  // An obstacle through the pedestal.
+  Obstacle o;
+  o.name = "post";
+  o.shape = Obstacle::Shape::Box;
+  o.size = Eigen::Vector3d(0.05, 0.05, 0.05);
+  o.center = s.basePose().translation() + Eigen::Vector3d(0, 0, -0.4);
+  s.obstacles.push_back(o);
+  const CollisionChecker exact(test::puma(), s, WorldState::initial(s), test::shippedMatrix());
+  const SphereChecker spheres(exact);
+  EXPECT_FALSE(exact.isValid(test::degrees(0, 90, -90, 0, 0, 0)));
+  EXPECT_FALSE(spheres.isValid(test::degrees(0, 90, -90, 0, 0, 0)));
+}
+
+TEST(SphereChecker, AllocatesNothing) {
+  if (!PUMA_BLOCKS_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations cannot be counted under a sanitizer";
+  EXPECT_GE(allocationsDuring([] { std::vector<int> v(100); }), 1);
+  for (const Case& c : cases()) {
+    const CollisionChecker exact = checkerFor(c);
+    for (const auto kernel : {SphereChecker::Kernel::Scalar, SphereChecker::Kernel::Auto}) {
+      const SphereChecker spheres(exact, kernel);
+      const std::vector<JointVector> qs = randomStates(2000, 5);
+      std::unique_ptr<bool[]> out(new bool[qs.size()]);
+      volatile bool sink = false;
+      EXPECT_EQ(allocationsDuring([&] { for (const JointVector& q : qs) sink = spheres.isValid(q); }), 0);
+      EXPECT_EQ(allocationsDuring([&] { spheres.isValidBatch(qs.data(), qs.size(), out.get()); }), 0);
+      (void)sink;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace puma_blocks
