@@ -94,6 +94,17 @@ TEST(BadInputCli, MotionOptionsOutOfRangeExitTwoNamingTheOption) {
   }
 }
 
+TEST(BadInputCli, AnUnknownCheckerExitsTwoOnEveryCommandThatPlans) {
+  for (const std::string command : {"solve scenarios/seed-4-one-stack.yaml --quiet",
+                                    "bench scenarios/seed-4-one-stack.yaml --runs 1 --query home --quiet",
+                                    "plan scenarios/seed-4-one-stack.yaml --from 0 0 0 0 0 0 --to 0.1 0 0 0 0 0"}) {
+    const CliRun run = runCli(command + " --checker vamp", "bad_input_checker");
+    EXPECT_EQ(run.code, 2) << command << ": " << run.err;
+    EXPECT_NE(run.err.find("--checker: expected fcl or spheres, got 'vamp'"), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty()) << command;
+  }
+}
+
 TEST(BadInputCli, UnwritableOutputsExitTwoNamingThePath) {
   // A regular file where a folder is needed, and a folder under it, cannot be created whoever runs the test.
   const std::string blocker = writeTemp("not-a-folder", "x");

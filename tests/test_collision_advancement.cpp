@@ -1,6 +1,7 @@
 // ArmMotionValidator with conservative advancement (built with the collision checker) against the validator
 // that checks every state (built with the reach bounds only) and against a check 10 times finer: same answers
-// on random motions, never accepting one with a colliding state, and far fewer validity checks.
+// on random motions, never accepting one with a colliding state, and far fewer validity checks. Raked checking with
+// the sphere model (the validator built with a SphereChecker) gives the same answers too.
 
 #include <gtest/gtest.h>
 
@@ -26,7 +27,7 @@ struct ValidatorSetup {
   std::shared_ptr<const CollisionChecker> checker;
   ob::SpaceInformationPtr si;
   std::shared_ptr<ArmValidityChecker> validity;
-  std::shared_ptr<ArmMotionValidator> every_state, advancing, finer;
+  std::shared_ptr<ArmMotionValidator> every_state, advancing, finer, raked;
 
   explicit ValidatorSetup(double padding, bool holding) {
     checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(padding, holding));
@@ -37,6 +38,7 @@ struct ValidatorSetup {
     every_state = std::make_shared<ArmMotionValidator>(si, checker->jointReach(), kMaxStep);
     advancing = std::make_shared<ArmMotionValidator>(si, checker, kMaxStep);
     finer = std::make_shared<ArmMotionValidator>(si, checker->jointReach(), kMaxStep / 10.0);
+    raked = std::make_shared<ArmMotionValidator>(si, checker, std::make_shared<const SphereChecker>(*checker), kMaxStep);
   }
 };
 
@@ -104,6 +106,30 @@ TEST(ConservativeAdvancement, SameAnswersAsCheckingEveryStateAndNeverAcceptsACol
       // Advancement skips most states of long free motions.
       EXPECT_LT(checks_advancing, checks_every);
       EXPECT_GT(setup.advancing->skippedStates(), 0u);
+    }
+  }
+}
+
+TEST(RakedMotionChecking, SameAnswersAsCheckingEveryStateWithFcl) {
+  for (const double padding : {0.0, 0.0025}) {
+    for (const bool holding : {false, true}) {
+      SCOPED_TRACE(testing::Message() << "padding " << padding << (holding ? ", holding" : ""));
+      const ValidatorSetup setup(padding, holding);
+      std::mt19937_64 rng(11);
+      ob::ScopedState<> s1(setup.si), s2(setup.si);
+      int valid = 0;
+      for (const auto& [a, b] : randomMotions(*setup.checker, 240, rng)) {
+        fromJointVector(a, s1.get());
+        fromJointVector(b, s2.get());
+        const bool every = setup.every_state->checkMotion(s1.get(), s2.get());
+        EXPECT_EQ(setup.raked->checkMotion(s1.get(), s2.get()), every);
+        valid += every;
+      }
+      EXPECT_GT(valid, 40);
+      EXPECT_LT(valid, 200);
+      // The spheres answered most states; FCL only those they called colliding.
+      EXPECT_GT(setup.raked->rakedStates(), 0u);
+      EXPECT_LT(setup.raked->rakedExactChecks(), setup.raked->rakedStates() / 2);
     }
   }
 }

@@ -53,6 +53,19 @@ TEST(TaskSolver, SameSeedGivesTheSameTrajectory) {
 // The files written from a solve carry its trajectory exactly: solution.json's points (written as text, not
 // through nlohmann::json) read back to the same doubles, and trajectory.csv is what printf's "%.6f" and "%.12f"
 // give (it is written with std::to_chars), with the velocities and accelerations after the positions.
+TEST(TaskSolver, TheSphereCheckerGivesTheSameTrajectoryAsFclAlone) {
+  // The spheres answer "free" only where FCL would, and FCL confirms what they call colliding: every answer the
+  // planners get is FCL's, so the same seed must give the same trajectory, byte for byte, on every seed scene.
+  for (const char* scene : {"seed-3-scattered", "seed-4-one-stack", "seed-5-two-stacks"}) {
+    Fixture f = load(scene, "rrtconnect", 3);
+    const TaskResult fcl = solveTask(f.robot, f.scenario, f.matrix, f.options);
+    f.options.plan.checker = StateChecker::Spheres;
+    const TaskResult spheres = solveTask(f.robot, f.scenario, f.matrix, f.options);
+    ASSERT_TRUE(spheres.solved) << scene << ": " << spheres.failure;
+    EXPECT_EQ(trajectoryCsv(fcl), trajectoryCsv(spheres)) << scene;
+  }
+}
+
 TEST(TaskSolver, TheSolutionFilesCarryTheTrajectoryExactly) {
   const Fixture f = load("seed-3-scattered");
   const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);

@@ -49,12 +49,13 @@ class CheckCountingPlanner : public ob::Planner {
   }
 
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
-    const std::uint64_t v0 = validity_->checks(), m0 = motion_->motionChecks();
+    const std::uint64_t v0 = validity_->checks(), m0 = motion_->motionChecks(), r0 = motion_->rakedStates();
     // Ctrl-C (requestCancel) ends the run at the planner's next check, like Benchmark's time limit.
     const ob::PlannerStatus status = inner_->solve(
         ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([] { return cancelRequested(); })));
     valid_checks_ = validity_->checks() - v0;
     motion_checks_ = motion_->motionChecks() - m0;
+    raked_states_ = motion_->rakedStates() - r0;
     return status;
   }
   void setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) override {
@@ -75,12 +76,14 @@ class CheckCountingPlanner : public ob::Planner {
 
   std::uint64_t validChecks() const { return valid_checks_; }
   std::uint64_t motionChecks() const { return motion_checks_; }
+  /// States the motion validator checked with the sphere model, in batches (0 with the fcl checker).
+  std::uint64_t rakedStates() const { return raked_states_; }
 
  private:
   ob::PlannerPtr inner_;
   std::shared_ptr<const ArmValidityChecker> validity_;
   std::shared_ptr<const ArmMotionValidator> motion_;
-  std::uint64_t valid_checks_ = 0, motion_checks_ = 0;
+  std::uint64_t valid_checks_ = 0, motion_checks_ = 0, raked_states_ = 0;
 };
 
 // Benchmark keeps its results in a protected member; this gives a merged experiment to its log writer.
@@ -104,6 +107,7 @@ Experiment runUnit(const std::shared_ptr<const CollisionChecker>& checker, const
   options.planner = planner;
   options.max_step = settings.max_step;
   options.seed = runSeed(settings.seed, run);
+  options.checker = settings.checker;
   const PlanningSetup setup = makePlanningSetup(checker, query.from, query.to, options,
                                                 unit.first ? SetupDescription::Sampled : SetupDescription::Brief);
   auto counting = std::make_shared<CheckCountingPlanner>(setup);
@@ -115,6 +119,7 @@ Experiment runUnit(const std::shared_ptr<const CollisionChecker>& checker, const
   benchmark.setPostRunEvent([&](const ob::PlannerPtr& p, ot::Benchmark::RunProperties& props) {
     props["valid checks INTEGER"] = std::to_string(counting->validChecks());
     props["motion checks INTEGER"] = std::to_string(counting->motionChecks());
+    props["raked states INTEGER"] = std::to_string(counting->rakedStates());
     props["run index INTEGER"] = std::to_string(run);
     props["run seed INTEGER"] = std::to_string(options.seed);
     if (props.find("solution difference REAL") == props.end()) {
@@ -200,6 +205,7 @@ std::optional<Experiment> mergeQuery(const std::vector<Unit>& units, const std::
   merged.parameters["scenario STRING"] = settings.scenario_name;
   merged.parameters["query STRING"] = query_name;
   merged.parameters["seed INTEGER"] = std::to_string(settings.seed);
+  merged.parameters["checker STRING"] = toString(settings.checker);
   merged.parameters["shard STRING"] =
       std::to_string(settings.shard_index + 1) + "/" + std::to_string(settings.shard_count);
   return merged;

@@ -164,6 +164,7 @@ int runBench(const std::vector<std::string>& args) {
       ("time-limit", po::value<double>(), "seconds per run (default: the scenario's planning time limit)")
       ("seed", po::value<std::uint64_t>(), "base seed; run r uses a seed derived from it and r (default: the scenario's)")
       ("query", po::value<std::string>()->default_value("all"), "NAME of one query, or all")
+      ("checker", po::value<std::string>()->default_value("fcl"), kCheckerHelp)
       ("threads", po::value<long>()->default_value(1), "runs made at once")
       ("shard", po::value<std::string>(), "I/N: run only the I-th of N disjoint slices of the runs")
       ("out", po::value<std::string>(), "write OMPL's benchmark log to FILE.log (FILE.QUERY.log for each of several)")
@@ -177,7 +178,7 @@ int runBench(const std::vector<std::string>& args) {
   if (help) {
     printCommandHelp(std::cout, "bench",
                      "SCENARIO [--planners rrt,rrtconnect,...] [--runs N] [--time-limit S] [--seed N] [--query NAME|all]\n"
-                     "       [--threads K] [--shard I/N] [--out FILE.log] [--list] [--quiet]",
+                     "       [--checker spheres|fcl] [--threads K] [--shard I/N] [--out FILE.log] [--list] [--quiet]",
                      "Benchmarks OMPL planners (ompl::tools::Benchmark) on the transfer motions of the scenario's solved\n"
                      "task (solved once with RRTConnect and --seed) and on the queries the scenario names. Prints a\n"
                      "summary; --out writes OMPL's log: `ompl_benchmark_statistics FILE.log -d out.db` reads it.\n"
@@ -198,6 +199,7 @@ int runBench(const std::vector<std::string>& args) {
   if (!(std::isfinite(settings.time_limit) && settings.time_limit > 0.0))
     throw UsageError("--time-limit: expected a positive number of seconds, got " + std::to_string(settings.time_limit));
   settings.seed = vm.count("seed") ? vm["seed"].as<std::uint64_t>() : defaults.seed;
+  settings.checker = checkerFrom(vm);
   const std::string out = vm.count("out") ? vm["out"].as<std::string>() : "";
   const bool quiet = vm.count("quiet") > 0;
   if (!out.empty()) {

@@ -27,10 +27,10 @@ nlohmann::json pathJson(const std::vector<JointVector>& path) {
 void printText(const PlanResult& r, const PlanOptions& o) {
   std::printf("status: %s\nplanner: %s\nplanning time: %.6f s (simplification %.6f s)\npath length: %.6f rad\n"
               "waypoints: %zu, interpolated states: %zu (max %.4f m of motion between states)\n"
-              "validity checks: %llu, motion checks: %llu\n",
+              "validity checks: %llu (%s), motion checks: %llu\n",
               toString(r.status), o.planner.c_str(), r.planning_time, r.simplify_time, r.path_length,
               r.waypoints.size(), r.dense.size(), o.max_step, static_cast<unsigned long long>(r.validity_checks),
-              static_cast<unsigned long long>(r.motion_checks));
+              toString(o.checker), static_cast<unsigned long long>(r.motion_checks));
   if (!r.message.empty()) std::printf("reason: %s\n", r.message.c_str());
   if (!r.waypoints.empty()) std::printf("path (waypoints, rad):\n");
   for (const JointVector& q : r.waypoints)
@@ -52,6 +52,7 @@ int runPlan(const std::vector<std::string>& args) {
       ("seed", po::value<std::uint64_t>(), "random seed (default: the scenario's)")
       ("no-simplify", "keep the planner's raw path (no shortcutting)")
       ("attempts", po::value<int>(), "planner runs, each simplified, the shortest path kept (default 1)")
+      ("checker", po::value<std::string>()->default_value("fcl"), kCheckerHelp)
       ("json", "print the result as JSON")
       ("scenario", po::value<std::string>(), "scenario file");
   po::positional_options_description positional;
@@ -60,7 +61,7 @@ int runPlan(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "plan",
                      "SCENARIO --from Q1..Q6 --to Q1..Q6 [--deg] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--no-simplify] [--json]",
+                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--no-simplify] [--json]",
                      "Plans one collision-free motion on the scenario's scene (blocks where the file puts them).\n"
                      "Exit 0 solved, 1 not solved in time, 2 bad input.\nPlanners: " + joinedPlannerNames(),
                      options);
@@ -84,6 +85,7 @@ int runPlan(const std::vector<std::string>& args) {
     nlohmann::json out = {{"status", toString(result.status)},
                           {"planner", plan.planner},
                           {"seed", plan.seed},
+                          {"checker", toString(plan.checker)},
                           {"planning_time_s", result.planning_time},
                           {"simplify_time_s", result.simplify_time},
                           {"path_length", result.path_length},

@@ -123,6 +123,7 @@ int runSolve(const std::vector<std::string>& args) {
       ("param", po::value<std::vector<std::string>>()->composing(), "planner parameter K=V (repeatable)")
       ("time-limit", po::value<double>(), "planning time limit per transfer, seconds (default: the scenario's)")
       ("seed", po::value<std::uint64_t>(), "random seed (default: the scenario's)")
+      ("checker", po::value<std::string>()->default_value("fcl"), kCheckerHelp)
       ("attempts", po::value<int>()->default_value(kSolveAttempts),
        "planner runs per transfer, each simplified, the shortest path kept")
       ("timing", po::value<std::string>()->default_value("blend"),
@@ -147,7 +148,7 @@ int runSolve(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "solve",
                      "SCENARIO [--strategy optimal|seed|table|seed-rule] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--planner-only] [--compare-arms] [--timing blend|stop] [--max-deviation R] [--margin M] "
+                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--planner-only] [--compare-arms] [--timing blend|stop] [--max-deviation R] [--margin M] "
                      "[--strict-margin] [--sample-period S] "
                      "[--out DIR] [--html FILE.html] [--quiet]",
                      "Builds the scenario's goal tower: decides the moves, plans every motion, times the trajectory and\n"

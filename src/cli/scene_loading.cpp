@@ -18,6 +18,12 @@ std::string joinedPlannerNames() {
   return out;
 }
 
+StateChecker checkerFrom(const po::variables_map& vm) {
+  const std::string name = vm["checker"].as<std::string>();
+  if (name != "fcl" && name != "spheres") throw UsageError("--checker: expected fcl or spheres, got '" + name + "'");
+  return stateCheckerNamed(name);
+}
+
 PlanOptions planOptionsFrom(const po::variables_map& vm, const Scene& scene) {
   PlanOptions o = planOptionsOf(scene.scenario.planning);
   if (vm.count("planner")) o.planner = vm["planner"].as<std::string>();
@@ -28,6 +34,7 @@ PlanOptions planOptionsFrom(const po::variables_map& vm, const Scene& scene) {
     o.attempts = vm["attempts"].as<int>();
     if (o.attempts < 1) throw UsageError("--attempts: expected a whole number >= 1, got " + std::to_string(o.attempts));
   }
+  if (vm.count("checker")) o.checker = checkerFrom(vm);
   if (vm.count("param")) {
     for (const std::string& kv : vm["param"].as<std::vector<std::string>>()) {
       const auto eq = kv.find('=');

@@ -21,9 +21,17 @@ using Scene = Workcell;
 /// \throws UsageError when absent.
 Scene loadScene(const po::variables_map& vm);
 
-/// Planner, parameters, time limit and seed: the command line's where given, else the scenario's.
+/// Planner, parameters, time limit, seed and state checker: the command line's where given, else the scenario's.
 /// Checks the planner name and parameters (UsageError listing the valid ones) and the time limit (> 0).
 PlanOptions planOptionsFrom(const po::variables_map& vm, const Scene& scene);
+
+/// The state checker named by --checker (fcl or spheres). \throws UsageError for another name.
+StateChecker checkerFrom(const po::variables_map& vm);
+
+/// The help line of --checker, the same for plan, solve and bench.
+inline const char* kCheckerHelp =
+    "how planners check motions: spheres (a conservative sphere model, 8 states at a time with AVX2, FCL "
+    "confirming what it calls colliding: the same answers and paths) or fcl (FCL with conservative advancement)";
 
 /// UsageError naming the option and the joint when q is outside the robot's limits.
 void requireWithinLimits(const RobotModel& robot, const JointVector& q, const std::string& option);

@@ -1,6 +1,7 @@
 #include "puma_blocks/planning/arm_motion_validator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <queue>
 
@@ -19,6 +20,12 @@ namespace {
 // (most motions RRTConnect tries collide, and most of those at a probe), cut the exact checks of its runs by
 // an eighth for the same paths; RRT's rose a little, its s2 colliding more often (benchmarks/README.md).
 constexpr double kProbes[] = {0.75, 0.5, 0.875, 1.0, 0.25, 0.625, 0.375, 0.125};
+// With the sphere model, motions of at most this many states are raked (every state, eight at a time), longer
+// ones left to conservative advancement after the sphere probes: a long motion through open space is proven free
+// by a few bounds, where raking would check thousands of states. Measured on seed-5 (benchmarks/README.md): 16,
+// 64, 256 and 1024 gave solve's planning 81-117, 110-117, 92-99 and 82-100 ms, RRTConnect across the wall 3.6-3.9,
+// 3.6-4.4, 3.6-3.9 and 6.7-6.9 ms (FCL alone: 139-157 and 3.5-4.0 ms).
+constexpr unsigned int kRakedStates = 256;
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 
 }  // namespace
@@ -30,6 +37,84 @@ ArmMotionValidator::ArmMotionValidator(const ob::SpaceInformationPtr& si, const 
 ArmMotionValidator::ArmMotionValidator(const ob::SpaceInformationPtr& si,
                                        std::shared_ptr<const CollisionChecker> checker, double max_step)
     : ob::MotionValidator(si), reach_(checker->jointReach()), max_step_(max_step), checker_(std::move(checker)) {}
+
+ArmMotionValidator::ArmMotionValidator(const ob::SpaceInformationPtr& si,
+                                       std::shared_ptr<const CollisionChecker> checker,
+                                       std::shared_ptr<const SphereChecker> spheres, double max_step)
+    : ArmMotionValidator(si, std::move(checker), max_step) {
+  spheres_ = std::move(spheres);
+}
+
+bool ArmMotionValidator::rakedMotionValid(const ob::State* s1, const ob::State* s2, unsigned int n) const {
+  constexpr std::size_t kBatch = 8;
+  std::array<JointVector, kBatch> qs;
+  std::array<bool, kBatch> free{};
+  const std::size_t lanes = std::min(kBatch, std::max<std::size_t>(1, spheres_->lanes()));
+  std::size_t filled = 0;
+  std::uint64_t exact = 0, checked = 0;
+  ob::State* probe = si_->allocState();
+  // Checks the states gathered so far; false when one of them collides (as the exact checker judges it).
+  const auto flush = [&]() {
+    spheres_->isValidBatch(qs.data(), filled, free.data());
+    checked += filled;
+    bool ok = true;
+    for (std::size_t k = 0; ok && k < filled; ++k) {
+      if (free[k]) continue;
+      ++exact;
+      ok = checker_->isValid(qs[k]);
+    }
+    filled = 0;
+    return ok;
+  };
+  const auto add = [&](unsigned int i) {
+    si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
+    qs[filled++] = toJointVector(probe);
+    return filled < lanes || flush();
+  };
+  // Coarse to fine: s2, then every state at a multiple of 2^k not yet taken, for k falling to 0.
+  unsigned int top = 1;
+  while (top * 2 <= n) top *= 2;
+  bool valid = add(n);
+  for (unsigned int stride = top; valid && stride >= 1; stride /= 2) {
+    for (unsigned int i = stride; valid && i < n; i += stride) {
+      if (stride != top && (i / stride) % 2 == 0) continue;  // taken at a coarser stride
+      valid = add(i);
+    }
+  }
+  if (valid && filled > 0) valid = flush();
+  si_->freeState(probe);
+  raked_.fetch_add(checked, std::memory_order_relaxed);
+  raked_exact_.fetch_add(exact, std::memory_order_relaxed);
+  return valid;
+}
+
+bool ArmMotionValidator::collidesAtSphereProbes(const ob::State* s1, const ob::State* s2, unsigned int n) const {
+  constexpr std::size_t kCount = sizeof(kProbes) / sizeof(kProbes[0]);
+  std::array<JointVector, kCount> qs;
+  std::array<bool, kCount> free{};
+  std::size_t filled = 0;
+  ob::State* probe = si_->allocState();
+  unsigned int previous[kCount] = {};
+  for (const double t : kProbes) {
+    const unsigned int i = t == 1.0 ? n : static_cast<unsigned int>(std::lround(t * n));
+    if (i == 0 || (i >= n && t != 1.0) || std::find(previous, previous + filled, i) != previous + filled) continue;
+    previous[filled] = i;
+    si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
+    qs[filled++] = toJointVector(probe);
+  }
+  si_->freeState(probe);
+  spheres_->isValidBatch(qs.data(), filled, free.data());
+  std::uint64_t exact = 0;
+  bool hit = false;
+  for (std::size_t k = 0; !hit && k < filled; ++k) {
+    if (free[k]) continue;
+    ++exact;
+    hit = !checker_->isValid(qs[k]);
+  }
+  raked_.fetch_add(filled, std::memory_order_relaxed);
+  raked_exact_.fetch_add(exact, std::memory_order_relaxed);
+  return hit;
+}
 
 unsigned int ArmMotionValidator::firstInvalid(const ob::State* s1, const ob::State* s2, unsigned int n,
                                               bool check_last) const {
@@ -169,6 +254,9 @@ bool ArmMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) c
   checks_.fetch_add(1, std::memory_order_relaxed);
   const JointVector a = toJointVector(s1), b = toJointVector(s2);
   const unsigned int n = stepCount(a, b);
+  if (spheres_ && n >= 2)
+    return si_->satisfiesBounds(s2) && !collidesAtSphereProbes(s1, s2, n) &&
+           (n > kRakedStates ? intermediateStatesValid(s1, s2, n) : rakedMotionValid(s1, s2, n));
   // s2 is checked among the coarse probes (see kProbes).
   if (checker_ && n >= 2) return !collidesAtCoarseProbes(s1, s2, n) && intermediateStatesValid(s1, s2, n);
   if (!si_->isValid(s2)) return false;

@@ -12,6 +12,7 @@
 #include <ompl/geometric/PathSimplifier.h>
 
 #include "puma_blocks/common/cancellation.h"
+#include "puma_blocks/common/input_error.h"
 #include "puma_blocks/planning/arm_motion_validator.h"
 #include "puma_blocks/planning/arm_validity_checker.h"
 #include "puma_blocks/planning/joint_space.h"
@@ -212,6 +213,14 @@ void partiallyShortcut(const PlanningSetup& setup, const PlanOptions& options, P
 }
 
 }  // namespace
+
+const char* toString(StateChecker checker) { return checker == StateChecker::Spheres ? "spheres" : "fcl"; }
+
+StateChecker stateCheckerNamed(const std::string& name) {
+  if (name == "fcl") return StateChecker::Fcl;
+  if (name == "spheres") return StateChecker::Spheres;
+  throw InputError("planning", "checker", "expected fcl or spheres, got '" + name + "'");
+}
 
 const char* toString(PlanResult::Status status) {
   switch (status) {

@@ -54,8 +54,13 @@ PlanningSetup makePlanningSetup(std::shared_ptr<const CollisionChecker> checker,
   PlanningSetup setup;
   auto space = makeJointSpace(checker->robot());
   auto si = std::make_shared<DescribedSpaceInformation>(space, description, options.seed);
+  // Single states go to FCL either way: one sphere check costs about as much as FCL's (benchmarks/README.md); the
+  // spheres pay in batches, along the motions.
+  std::shared_ptr<const SphereChecker> spheres;
+  if (options.checker == StateChecker::Spheres) spheres = std::make_shared<const SphereChecker>(*checker);
   setup.validity = std::make_shared<ArmValidityChecker>(si, checker);
-  setup.motion = std::make_shared<ArmMotionValidator>(si, checker, options.max_step);
+  setup.motion = spheres ? std::make_shared<ArmMotionValidator>(si, checker, spheres, options.max_step)
+                         : std::make_shared<ArmMotionValidator>(si, checker, options.max_step);
   si->setStateValidityChecker(setup.validity);
   si->setMotionValidator(setup.motion);
 

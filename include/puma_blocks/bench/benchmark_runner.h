@@ -14,6 +14,7 @@
 
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/model/robot_model.h"
+#include "puma_blocks/planning/motion_planner.h"
 #include "puma_blocks/planning/motion_query.h"
 #include "puma_blocks/scenario/scenario.h"
 
@@ -28,6 +29,7 @@ struct BenchmarkSettings {
   std::uint64_t seed = 1;           ///< run r of every planner on every query uses the seed runSeed(seed, r)
   double max_step = 0.005;          ///< m, motion checking resolution (PlanOptions::max_step)
   bool simplify = true;             ///< let OMPL simplify each solution ("simplified solution ..." properties)
+  StateChecker checker = StateChecker::Fcl;  ///< how the planners check states (PlanOptions::checker)
   unsigned int threads = 1;         ///< runs made at once
   unsigned int shard_index = 0;     ///< this process runs slice shard_index (0-based) ...
   unsigned int shard_count = 1;     ///< ... of shard_count disjoint slices

@@ -11,6 +11,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include "puma_blocks/collision/collision_checker.h"
+#include "puma_blocks/collision/sphere_checker.h"
 #include "puma_blocks/common/types.h"
 
 namespace puma_blocks {
@@ -41,6 +42,14 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   /// its jointReach() gives the resolution, its safeMotionFraction() the skips).
   ArmMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionChecker> checker,
                      double max_step);
+  /// With the sphere model (built from `checker`): checkMotion(s1, s2) checks the coarse probes' states in one
+  /// sphere batch, then, for a motion of at most a few hundred states, rakes all n states, coarse to fine (s2,
+  /// then the states 2^k apart for falling k), a batch of SphereChecker::lanes() at a time; a longer one is left
+  /// to conservative advancement. Every state the spheres call colliding is confirmed with `checker`, so the
+  /// answer is again that of checking all n states with `checker`. checkMotion(s1, s2, last_valid) stays
+  /// conservative advancement.
+  ArmMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionChecker> checker,
+                     std::shared_ptr<const SphereChecker> spheres, double max_step);
 
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
@@ -55,6 +64,9 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   std::uint64_t displacementQueries() const { return displacement_queries_.load(std::memory_order_relaxed); }
   /// Intermediate states proven free by a safe displacement and not checked.
   std::uint64_t skippedStates() const { return skipped_.load(std::memory_order_relaxed); }
+  /// States checked by the sphere model in batches (raked checking only), and those of them FCL was asked about.
+  std::uint64_t rakedStates() const { return raked_.load(std::memory_order_relaxed); }
+  std::uint64_t rakedExactChecks() const { return raked_exact_.load(std::memory_order_relaxed); }
 
  private:
   // Walks the n states of s1 -> s2 from s1 with conservative advancement; returns the index (1..n) of the first
@@ -71,13 +83,20 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   // True when one of a few exact checks spread over the motion's n states (s2 among them, not s1) finds a
   // collision.
   bool collidesAtCoarseProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
+  // The coarse probes' states in one sphere batch, those the spheres call colliding confirmed exactly.
+  bool collidesAtSphereProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
+  // Raked checking of states 1..n of s1 -> s2 with the sphere model (see the constructor).
+  bool rakedMotionValid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
 
   std::array<double, kDof> reach_;
   double max_step_;
   std::shared_ptr<const CollisionChecker> checker_;  // null: check every state
+  std::shared_ptr<const SphereChecker> spheres_;     // non-null: raked checking
   mutable std::atomic<std::uint64_t> checks_{0};
   mutable std::atomic<std::uint64_t> displacement_queries_{0};
   mutable std::atomic<std::uint64_t> skipped_{0};
+  mutable std::atomic<std::uint64_t> raked_{0};
+  mutable std::atomic<std::uint64_t> raked_exact_{0};
 };
 
 /// \brief Joint-space states from a to b (both included) at the resolution of `validator`.

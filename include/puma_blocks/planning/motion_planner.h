@@ -13,6 +13,20 @@
 
 namespace puma_blocks {
 
+/// \brief How a planner's states are checked.
+enum class StateChecker {
+  Fcl,  ///< the exact CollisionChecker (FCL's narrow phase), motions by conservative advancement
+  /// Motions raked with the sphere model (SphereChecker, a batch of SIMD lanes at a time, ArmMotionValidator): a
+  /// state the spheres call free is free, one they call colliding is confirmed by the exact checker, so the
+  /// answers, and with them the paths, are the same as Fcl's. Single states are checked as with Fcl.
+  Spheres
+};
+
+/// \brief "fcl" or "spheres".
+const char* toString(StateChecker checker);
+/// \brief The checker named "fcl" or "spheres". \throws InputError for another name.
+StateChecker stateCheckerNamed(const std::string& name);
+
 /// \brief Settings for one motion. Plain struct with defaults.
 struct PlanOptions {
   std::string planner = "rrtconnect";          ///< a name from plannerNames()
@@ -33,6 +47,7 @@ struct PlanOptions {
   /// When the straight motion is blocked, first look for a path through one via point (via_point_search.h),
   /// drawing this many candidates per spread; used instead of the planner when found. 0: straight to the planner.
   int via_points = 0;
+  StateChecker checker = StateChecker::Fcl;  ///< how the planner's states are checked
 };
 
 /// \brief The one place a scenario's planner settings (planner, parameters, time limit per motion, seed) become

@@ -37,7 +37,8 @@ enum class SetupDescription {
 };
 
 /// \brief Builds the problem of moving from `from` to `to` on `checker`'s scene, with the planner named in
-/// `options` (its parameters set, set up) and a path simplifier (`simple->getPathSimplifier()`).
+/// `options` (its parameters set, set up) and a path simplifier (`simple->getPathSimplifier()`). States are
+/// checked as `options.checker` says (with StateChecker::Spheres, a SphereChecker is built from `checker`).
 ///
 /// Seeding, from `options.seed` only: state samplers draw from deriveSeed(seed, 0) (the n-th sampler allocated
 /// gets the n-th seed of that sequence), the space's projection is made after RNG::setSeed(deriveSeed(seed, 2))
