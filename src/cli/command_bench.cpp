@@ -164,7 +164,7 @@ int runBench(const std::vector<std::string>& args) {
       ("time-limit", po::value<double>(), "seconds per run (default: the scenario's planning time limit)")
       ("seed", po::value<std::uint64_t>(), "base seed; run r uses a seed derived from it and r (default: the scenario's)")
       ("query", po::value<std::string>()->default_value("all"), "NAME of one query, or all")
-      ("checker", po::value<std::string>()->default_value("fcl"), kCheckerHelp)
+      ("checker", po::value<std::string>()->default_value("spheres"), kCheckerHelp)
       ("threads", po::value<long>()->default_value(1), "runs made at once")
       ("shard", po::value<std::string>(), "I/N: run only the I-th of N disjoint slices of the runs")
       ("out", po::value<std::string>(), "write OMPL's benchmark log to FILE.log (FILE.QUERY.log for each of several)")

@@ -52,7 +52,7 @@ int runPlan(const std::vector<std::string>& args) {
       ("seed", po::value<std::uint64_t>(), "random seed (default: the scenario's)")
       ("no-simplify", "keep the planner's raw path (no shortcutting)")
       ("attempts", po::value<int>(), "planner runs, each simplified, the shortest path kept (default 1)")
-      ("checker", po::value<std::string>()->default_value("fcl"), kCheckerHelp)
+      ("checker", po::value<std::string>()->default_value("spheres"), kCheckerHelp)
       ("json", "print the result as JSON")
       ("scenario", po::value<std::string>(), "scenario file");
   po::positional_options_description positional;

@@ -123,7 +123,7 @@ int runSolve(const std::vector<std::string>& args) {
       ("param", po::value<std::vector<std::string>>()->composing(), "planner parameter K=V (repeatable)")
       ("time-limit", po::value<double>(), "planning time limit per transfer, seconds (default: the scenario's)")
       ("seed", po::value<std::uint64_t>(), "random seed (default: the scenario's)")
-      ("checker", po::value<std::string>()->default_value("fcl"), kCheckerHelp)
+      ("checker", po::value<std::string>()->default_value("spheres"), kCheckerHelp)
       ("attempts", po::value<int>()->default_value(kSolveAttempts),
        "planner runs per transfer, each simplified, the shortest path kept")
       ("timing", po::value<std::string>()->default_value("blend"),
