@@ -16,7 +16,8 @@ destination at (-0.25, 0.62); docs/seed-report.md):
   two-stacks columns at (0.25, 0.6) (ceil(n/2) blocks) and (0.15, 0.6); goal: the columns' blocks interleaved from
              the bottom (a, b, a, b, ...), which takes blocks off both columns before the tower can start
 When a scene cannot be done as the seed set it up because a block is out of the gripper's reach (its solve with
-seed 1 fails with "no collision-free top-down grasp/placement"), the nearest scene that can is used instead, in this
+seed 1 fails with "no (collision-free) top-down grasp/placement" of a block 0.45 m up or more), the nearest scene
+that can is used instead, in this
 order: the shelf left out (a 9th block's grasp point, 0.51 m up, leaves no room under it); then also the arm's base
 0.1 m higher (a 10th block, 0.57 m up, needs the wrist bent past what the wrist housing allows, |q5| ~95 deg, for
 a top-down grasp anywhere on the table). The CSV says which ("variant"); other failures are kept as failures.
@@ -33,6 +34,7 @@ import argparse
 import csv
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -115,7 +117,11 @@ def approach(rule):
 
 
 def out_of_reach(result):
-    return "no collision-free top-down" in result["failure"]
+    """A block too high for a top-down grasp or placement (the 9th and 10th of a column or tower, 0.45 m up and
+    more): not one a neighbour crowds lower down, which another variant of the scene would not help."""
+    m = re.search(r"no (collision-free )?top-down (grasp|placement) of '[^']*' at \([^,]*, [^,]*, ([0-9.]+)\)",
+                  result["failure"])
+    return m is not None and float(m.group(3)) >= 0.45
 
 
 def parse_sizes(text):
