@@ -11,6 +11,7 @@ Usage: plot_figure4.py figure4_task_time.csv figure4_task_time.png [table.md]
 """
 import csv
 import math
+import re
 import statistics
 import sys
 
@@ -32,6 +33,14 @@ def median_or_nan(values):
     return statistics.median(values) if values else NAN
 
 
+def planned_moves(row):
+    """The moves the strategy planned: those made when solved, else the N of the failure's "move k of N"."""
+    if row["solved"] == "1":
+        return int(row["moves"])
+    m = re.search(r"move \d+ of (\d+)", row["failure"])
+    return int(m.group(1)) if m else None
+
+
 def cells(rows):
     """(arrangement, blocks, strategy) -> what the table and the plot show, over the solved runs."""
     out = {}
@@ -44,6 +53,7 @@ def cells(rows):
         summary[key] = {
             "runs": len(runs), "solved": len(solved), "variant": runs[0]["variant"], "fewest": runs[0]["fewest_moves"],
             "moves": median_or_nan([int(r["moves"]) for r in solved]),
+            "planned": median_or_nan([m for m in map(planned_moves, runs) if m is not None]),
             "compute": median_or_nan([float(r["total_s"]) for r in solved]),
             "duration": median_or_nan([float(r["duration_s"]) for r in solved]),
             "bound": median_or_nan([float(r["bound_s"]) for r in solved if r["bound_s"]]),
@@ -114,8 +124,9 @@ def table(summary, sizes, strategies):
                     label, n, c["variant"], name, c["solved"], c["runs"],
                     "%g" % c["moves"] if c["moves"] == c["moves"] else "-", c["fewest"], c["compute"], c["duration"],
                     c["bound"], "~%.1f" % seed if seed else ""))
-    lines += ["", "Growth of the move count with the blocks, moves ~ N^k fitted over the sizes solved (and the moves "
-              "at the smallest and largest of them):", "",
+    lines += ["", "Growth of the move count with the blocks: moves ~ N^k, fitted over 3 to the largest N, from the moves "
+              "each strategy planned (where the geometry then failed, the N of its \"move k of N\"), and the moves "
+              "at the smallest and largest N:", "",
               "| arrangement | " + " | ".join(strategies) + " | fewest |", "|---|" + "---|" * (len(strategies) + 1)]
     for a, label in ARRANGEMENTS:
         cols = []
@@ -126,8 +137,8 @@ def table(summary, sizes, strategies):
                 c = summary.get((a, n, src))
                 if not c:
                     continue
-                value = int(c["fewest"]) if s == "fewest" and c["fewest"] else c["moves"]
-                if value == value and (s == "fewest" or c["solved"] == c["runs"]):
+                value = int(c["fewest"]) if s == "fewest" and c["fewest"] else c["planned"]
+                if value == value:
                     pts.append((n, value))
             k = growth_exponent(pts)
             cols.append("k = %.2f (%g at %d, %g at %d)" % (k, pts[0][1], pts[0][0], pts[-1][1], pts[-1][0])
