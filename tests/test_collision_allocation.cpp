@@ -6,9 +6,13 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <memory>
 #include <new>
+#include <random>
+#include <vector>
 
 #include "../src/collision/primitive_collision.h"
+#include "puma_blocks/collision/sphere_checker.h"
 #include "test_collision_support.h"
 
 // Under AddressSanitizer or ThreadSanitizer (scripts/sanitize) the runtime owns malloc; replacing it there crashes
@@ -128,6 +132,29 @@ TEST(CollisionAllocation, IsValidAllocatesNothing) {
                 for (const JointVector& q : qs) sink = c->safeDisplacement(q) > 0.0 || c->safeMotionFraction(q, dq) > 0.0;
               }),
               0);
+  }
+}
+
+TEST(CollisionAllocation, TheSphereCheckerAllocatesNothing) {
+  if (!PUMA_BLOCKS_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations cannot be counted under a sanitizer";
+  const Scenario s = test::seedFiveBlockScene();
+  WorldState w = WorldState::initial(s);
+  const CollisionChecker plain(test::puma(), s, w, test::shippedMatrix());
+  w.held_block = s.blockIndex("white");
+  CollisionOptions padding;
+  padding.padding = 0.005;
+  const CollisionChecker padded_holding(test::puma(), s, w, test::shippedMatrix(), padding);
+  std::mt19937_64 rng(5);
+  std::vector<JointVector> qs(2000);
+  for (JointVector& q : qs) q = test::randomConfiguration(*test::puma(), rng);
+  const std::unique_ptr<bool[]> valid(new bool[qs.size()]);
+  for (const CollisionChecker* c : {&plain, &padded_holding}) {
+    for (const auto kernel : {SphereChecker::Kernel::Scalar, SphereChecker::Kernel::Auto}) {
+      const SphereChecker spheres(*c, kernel);
+      volatile bool sink = false;
+      EXPECT_EQ(allocationsDuring([&] { for (const JointVector& q : qs) sink = spheres.isValid(q); }), 0);
+      EXPECT_EQ(allocationsDuring([&] { spheres.isValidBatch(qs.data(), qs.size(), valid.get()); }), 0);
+    }
   }
 }
 

@@ -1,14 +1,13 @@
 // SphereChecker: its spheres cover every collision shape (padded too), it never calls free what the FCL checker
 // calls colliding (over a million random states of the seed scenes, with and without a held block and padding),
-// its kernels and its single and batched calls agree bit for bit, and it allocates nothing.
+// and its kernels and its single and batched calls agree bit for bit (that it allocates nothing is in
+// test_collision_allocation.cpp).
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <new>
 #include <random>
 #include <string>
 #include <vector>
@@ -19,44 +18,6 @@
 #include "puma_blocks/common/data_paths.h"
 #include "test_collision_support.h"
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define PUMA_BLOCKS_COUNT_ALLOCATIONS 0
-#else
-#define PUMA_BLOCKS_COUNT_ALLOCATIONS 1
-#endif
-
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void __libc_free(void* p);
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-template <typename F>
-long allocationsDuring(F&& f) {
-  allocations = 0;
-  counting = true;
-  f();
-  counting = false;
-  return allocations.load();
-}
-}  // namespace
-
-#if PUMA_BLOCKS_COUNT_ALLOCATIONS
-extern "C" void* malloc(std::size_t size) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-void* operator new(std::size_t size) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = __libc_malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
-#endif
 
 namespace puma_blocks {
 namespace {
@@ -267,23 +228,6 @@ TEST(SphereChecker, FixedLinksInCollisionMakeEverythingColliding) {
   const SphereChecker spheres(exact);
   EXPECT_FALSE(exact.isValid(test::degrees(0, 90, -90, 0, 0, 0)));
   EXPECT_FALSE(spheres.isValid(test::degrees(0, 90, -90, 0, 0, 0)));
-}
-
-TEST(SphereChecker, AllocatesNothing) {
-  if (!PUMA_BLOCKS_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations cannot be counted under a sanitizer";
-  EXPECT_GE(allocationsDuring([] { std::vector<int> v(100); }), 1);
-  for (const Case& c : cases()) {
-    const CollisionChecker exact = checkerFor(c);
-    for (const auto kernel : {SphereChecker::Kernel::Scalar, SphereChecker::Kernel::Auto}) {
-      const SphereChecker spheres(exact, kernel);
-      const std::vector<JointVector> qs = randomStates(2000, 5);
-      std::unique_ptr<bool[]> out(new bool[qs.size()]);
-      volatile bool sink = false;
-      EXPECT_EQ(allocationsDuring([&] { for (const JointVector& q : qs) sink = spheres.isValid(q); }), 0);
-      EXPECT_EQ(allocationsDuring([&] { spheres.isValidBatch(qs.data(), qs.size(), out.get()); }), 0);
-      (void)sink;
-    }
-  }
 }
 
 }  // namespace
