@@ -36,7 +36,7 @@ Json movesJson(const TaskResult& r) {
     Json motions = Json::array();
     for (const MotionRecord& x : m.motions) motions.push_back(motionJson(x));
     moves.push_back({{"index", m.index}, {"block", m.block}, {"from", point(m.from)}, {"to", point(m.to)},
-                     {"onto", m.onto}, {"t_start", m.t_start}, {"t_end", m.t_end},
+                     {"onto", m.onto}, {"grasp", m.grasp}, {"t_start", m.t_start}, {"t_end", m.t_end},
                      {"planning_time_s", m.planning_time_s}, {"path_length", m.path_length},
                      {"duration_s", m.duration_s}, {"lower_bound_s", m.bound_s}, {"margin_m", m.margin},
                      {"ratio", m.bound_s > 0.0 ? m.duration_s / m.bound_s : 0.0},

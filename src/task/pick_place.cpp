@@ -53,9 +53,9 @@ WorldState withFingerContacts(const TaskContext& c, WorldState world, int block)
   return world;
 }
 
-WorldState holding(WorldState world, int block) {
+WorldState holding(WorldState world, int block, GraspKind kind) {
   world.held_block = block;
-  world.held_in_tool = Pose::Identity();  // the tool point is the block centre; the cylinder is symmetric
+  world.held_in_tool = heldInTool(kind);
   return world;
 }
 
@@ -83,13 +83,14 @@ PathSegment lineSegment(const std::shared_ptr<const RobotModel>& robot, const To
   return functionSegment([robot, line](double s) { return line.at(s); }, label, move);
 }
 
-// For blended timing, the tool line as chords through inverse-kinematics samples, kStraightChord apart within
-// the straight zone above the grasp and one chord beyond it. The grasp end is a rest; the corners within the zone
-// may be rounded by kStraightDeviation only; the far end (where a transfer joins) by the timing's deviation.
-std::vector<PathSegment> toolChords(const ToolLine& line, bool grasp_at_end, const TaskOptions& o,
-                                    const std::string& label, int move) {
+// For blended timing, a tool line as chords through inverse-kinematics samples, kStraightChord apart within the
+// straight zone measured from its grasp end (its end when `grasp_at_end`) and one chord beyond it. The corners
+// within the line may be rounded by kStraightDeviation only; its end by the timing's deviation only where
+// `round_end` (it joins a transfer there), and it rests there where `rest_at_end` (the grasp or release).
+std::vector<PathSegment> toolChords(const ToolLine& line, bool grasp_at_end, bool rest_at_end, bool round_end,
+                                    const TaskOptions& o, const std::string& label, int move) {
   const double length = line.length();
-  std::vector<double> heights;  // above the grasp, m
+  std::vector<double> heights;  // from the grasp end, m
   for (double h = 0.0; h < std::min(o.straight_height, length) - 1e-9; h += kStraightChord) heights.push_back(h);
   if (o.straight_height < length) heights.push_back(o.straight_height);
   heights.push_back(length);
@@ -104,55 +105,80 @@ std::vector<PathSegment> toolChords(const ToolLine& line, bool grasp_at_end, con
   for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
     PathSegment segment = linearSegment(nodes[k], nodes[k + 1], label, move);
     const bool last = k + 2 == nodes.size();
-    segment.rest_at_end = last && grasp_at_end;
-    if (!last) segment.blend_deviation = kStraightDeviation;
+    segment.rest_at_end = last && rest_at_end;
+    if (!last || !round_end) segment.blend_deviation = kStraightDeviation;
     chords.push_back(std::move(segment));
   }
   return chords;
 }
 
-PlannedMotion toolMotion(const std::shared_ptr<const RobotModel>& robot, const ToolLine& line,
+// The configurations of the straight zone (TaskOptions::straight_height of tool travel from the grasp), every
+// kZoneSample, from the grasp outward along `lines` (which end at the grasp when `grasp_at_end`, else start there).
+std::vector<JointVector> zoneFrom(const std::vector<ToolLine>& lines, bool grasp_at_end, double height) {
+  std::vector<JointVector> zone{grasp_at_end ? lines.back().qTo() : lines.front().qFrom()};
+  for (std::size_t i = 0; i < lines.size() && height > 0.0; ++i) {
+    const ToolLine& line = grasp_at_end ? lines[lines.size() - 1 - i] : lines[i];
+    const double length = line.length(), part = std::min(height, length);
+    const int samples = std::max(1, static_cast<int>(std::ceil(part / kZoneSample - 1e-9)));
+    for (int k = 1; k <= samples; ++k) {
+      const double h = part * k / samples;  // from the line's grasp end
+      zone.push_back(line.at(grasp_at_end ? 1.0 - h / length : h / length));
+    }
+    height -= part;
+  }
+  return zone;
+}
+
+// A straight tool motion: one tool line, or for a side grasp a horizontal and a vertical one in turn.
+PlannedMotion toolMotion(const std::shared_ptr<const RobotModel>& robot, const std::vector<ToolLine>& lines,
                          std::shared_ptr<const CollisionChecker> checker, MotionKind kind, int move,
                          const TaskOptions& options) {
   PlannedMotion m;
   m.record.kind = kind;
   m.record.method = MotionMethod::ToolLine;
   m.record.status = "valid";
-  m.record.path_length = jointDistance(line.qFrom(), line.qTo());
   const bool grasp_at_end = endsAtGrasp(kind);
-  if (options.timing.blend)
-    m.segments = toolChords(line, grasp_at_end, options, toString(kind), move);
-  else
-    m.segments.push_back(lineSegment(robot, line, toString(kind), move));
-  m.checker = std::move(checker);
-  m.waypoints = {line.qFrom(), line.qTo()};
-  const double length = line.length(), zone = std::min(options.straight_height, length);
-  const int samples = std::max(1, static_cast<int>(std::ceil(zone / kZoneSample - 1e-9)));
-  for (int k = 0; k <= samples; ++k) {
-    const double h = zone * k / samples;  // above the grasp
-    m.zone.push_back(line.at(grasp_at_end ? 1.0 - h / length : h / length));
+  m.waypoints.push_back(lines.front().qFrom());
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const ToolLine& line = lines[i];
+    const bool last = i + 1 == lines.size();
+    m.record.path_length += jointDistance(line.qFrom(), line.qTo());
+    m.waypoints.push_back(line.qTo());
+    std::vector<PathSegment> part;
+    if (options.timing.blend)
+      part = toolChords(line, grasp_at_end, grasp_at_end && last, last, options, toString(kind), move);
+    else
+      part.push_back(lineSegment(robot, line, toString(kind), move));
+    for (PathSegment& segment : part) m.segments.push_back(std::move(segment));
   }
-  m.zone.front() = grasp_at_end ? line.qTo() : line.qFrom();
+  m.zone = zoneFrom(lines, grasp_at_end, options.straight_height);
+  m.checker = std::move(checker);
   return m;
 }
 
-// A grasp whose approach is free, with the line checked on both scenes it is used in (going down and coming up).
+// A grasp whose straight motions are free, each checked on the scene it is used in (going in and coming out).
 struct CheckedGrasp {
-  TopDownGrasp grasp;
-  ToolLine line;
+  Grasp grasp;
+  GraspLines lines;
 };
 
-// The grasps of one spot, their approach lines checked on demand, in the candidates' order: most moves use the
-// first free one, and checking a line (inverse kinematics and collision checks all along it, on both scenes it
-// is used in, going down and coming up) costs more than planning a short transfer.
+// The grasps of one spot, their straight motions checked on demand, in the candidates' order: most moves use
+// the first free one, and checking a line (inverse kinematics and collision checks all along it, on both scenes it
+// is used in, going in and coming out) costs more than planning a short transfer.
 class GraspSearch {
  public:
-  GraspSearch(const TaskContext& c, const Eigen::Vector3d& centre, const JointVector& near,
-              const CollisionChecker& above_scene, const CollisionChecker& down_scene,
-              const CollisionChecker& up_scene, MovePlan& times)
-      : c_(c), above_(above_scene), down_(down_scene), up_(up_scene), times_(times) {
+  /// `approach_scene`: where the transfer to the grasp ends (padded as transfers are); `in_scene`, `out_scene`: the
+  /// straight motions' scenes; `departure_scene`: where the next transfer begins, which side grasps move away from
+  /// the approach pose (a top-down grasp comes back to it).
+  GraspSearch(const TaskContext& c, GraspKind kind, GraspUse use, const Eigen::Vector3d& centre,
+              const JointVector& near, const CollisionChecker& approach_scene, const CollisionChecker& in_scene,
+              const CollisionChecker& out_scene, const CollisionChecker& departure_scene, MovePlan& times)
+      : c_(c), approach_(approach_scene), in_(in_scene), out_(out_scene), departure_(departure_scene), times_(times) {
     const Clock::time_point t0 = Clock::now();
-    candidates_ = topDownGrasps(*c.robot, c.base, centre, c.options->approach_height, c.options->yaw_count, near);
+    const TaskOptions& o = *c.options;
+    candidates_ = kind == GraspKind::TopDown
+                      ? topDownGrasps(*c.robot, c.base, centre, o.approach_height, o.yaw_count, near, use)
+                      : sideGrasps(*c.robot, c.base, centre, o.approach_height, o.set_down_height, o.yaw_count, near, use);
     times_.ik_s += secondsSince(t0);
     times_.grasps_s += secondsSince(t0);
   }
@@ -163,10 +189,10 @@ class GraspSearch {
     const Clock::time_point t0 = Clock::now();
     const int arm = armOf(than.grasp);
     const CheckedGrasp* found = nullptr;
-    for (const TopDownGrasp& g : candidates_) {
+    for (const Grasp& g : candidates_) {
       if (armOf(g) == arm) continue;
-      if (std::optional<ToolLine> line = checkedLine(g)) {
-        other_.push_back(CheckedGrasp{g, *line});
+      if (std::optional<GraspLines> lines = checkedLines(g)) {
+        other_.push_back(CheckedGrasp{g, std::move(*lines)});
         found = &other_.back();
         break;
       }
@@ -179,13 +205,13 @@ class GraspSearch {
   /// Whether inverse kinematics found any pose at all: a failure then says the spot is blocked, not out of reach.
   bool reachable() const { return !candidates_.empty(); }
 
-  /// The i-th grasp whose approach is free (at most max_candidates of them), or null.
+  /// The i-th grasp whose straight motions are free (at most max_candidates of them), or null.
   const CheckedGrasp* at(std::size_t i) {
     const Clock::time_point t0 = Clock::now();
     while (found_.size() <= i && next_ < candidates_.size() &&
            static_cast<int>(found_.size()) < c_.options->max_candidates) {
-      const TopDownGrasp& g = candidates_[next_++];
-      if (std::optional<ToolLine> line = checkedLine(g)) found_.push_back(CheckedGrasp{g, *line});
+      const Grasp& g = candidates_[next_++];
+      if (std::optional<GraspLines> lines = checkedLines(g)) found_.push_back(CheckedGrasp{g, std::move(*lines)});
     }
     times_.tool_lines_s += secondsSince(t0);
     times_.grasps_s += secondsSince(t0);
@@ -193,24 +219,30 @@ class GraspSearch {
   }
 
  private:
-  std::optional<ToolLine> checkedLine(const TopDownGrasp& g) const {
+  std::optional<GraspLines> checkedLines(const Grasp& g) const {
     const double step = c_.options->plan.max_step;
-    if (!above_.isValid(g.q_above)) return std::nullopt;
-    std::optional<ToolLine> line = approachLine(*c_.robot, g);
-    if (!line || !down_.isValid(line->qTo()) || !up_.isValid(line->qTo())) return std::nullopt;
-    if (!line->valid(down_, step) || !line->reversed().valid(up_, step)) return std::nullopt;
-    return line;
+    if (!approach_.isValid(g.q_above)) return std::nullopt;
+    std::optional<GraspLines> lines = graspLines(*c_.robot, g);
+    if (!lines) return std::nullopt;
+    const JointVector& contact = lines->in.back().qTo();
+    if (!in_.isValid(contact) || !out_.isValid(contact)) return std::nullopt;
+    for (const ToolLine& line : lines->in)
+      if (!line.valid(in_, step)) return std::nullopt;
+    for (const ToolLine& line : lines->out)
+      if (!line.valid(out_, step)) return std::nullopt;
+    if (g.kind == GraspKind::Side && !departure_.isValid(lines->departure())) return std::nullopt;
+    return lines;
   }
 
   const TaskContext& c_;
-  const CollisionChecker &above_, &down_, &up_;
+  const CollisionChecker &approach_, &in_, &out_, &departure_;
   MovePlan& times_;
-  std::vector<TopDownGrasp> candidates_;
+  std::vector<Grasp> candidates_;
   std::size_t next_ = 0;
   std::deque<CheckedGrasp> found_;  // a deque: at() hands out pointers that later calls must not move
   std::deque<CheckedGrasp> other_;  // otherArm's, likewise
 
-  static int armOf(const TopDownGrasp& g) { return g.branch.index() & 3; }
+  static int armOf(const Grasp& g) { return g.branch.index() & 3; }
 };
 
 // A pick and a place with the transfers to them.
@@ -255,7 +287,7 @@ ArmChoice fasterArms(TaskContext& c, const WorldState& world, const WorldState& 
     for (const CheckedGrasp* place : {first_place, other_place}) {
       if (!place || (pick == first_pick && place == first_place)) continue;
       PlannedMotion carry =
-          planTransfer(c, held, pick->grasp.q_above, place->grasp.q_above, MotionKind::TransferToPlace, move.index, ok, {});
+          planTransfer(c, held, pick->lines.departure(), place->grasp.q_above, MotionKind::TransferToPlace, move.index, ok, {});
       plan.planning_s += carry.record.planning_time_s;
       if (!ok) continue;
       const PlannedMotion& reach = pick == first_pick ? best.to_pick : to_pick;
@@ -329,7 +361,11 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   return m;
 }
 
-MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVector& q, const MoveSpec& move) {
+namespace {
+
+// The move with grasps of one kind at the pick and the place: a block held from the side is set down from the side.
+MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointVector& q, const MoveSpec& move,
+                           GraspKind kind) {
   MovePlan plan;
   const std::string& name = c.scenario->blocks[static_cast<std::size_t>(move.block)].name;
   const Eigen::Vector3d from = world.block_positions[static_cast<std::size_t>(move.block)];
@@ -337,14 +373,17 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
 
   // The scenes of the move's motions: what is held, where the blocks are, and what may touch.
   const Clock::time_point t0 = Clock::now();
-  const WorldState held = holding(world, move.block);
+  const WorldState held = holding(world, move.block, kind);
   WorldState after = world;
   after.block_positions[static_cast<std::size_t>(move.block)] = move.to;
-  const auto descend_scene = makeChecker(c, withFingerContacts(c, world, move.block));
-  const auto lift_scene = makeChecker(c, withHeldContact(held, pick_support));
-  const auto carry_scene = makeChecker(c, held);
-  const auto lower_scene = makeChecker(c, withHeldContact(held, move.place_support));
-  const auto retreat_scene = makeChecker(c, withFingerContacts(c, after, move.block));
+  // Side grasps pass close to the table and the blocks below at the block's height (the wrist's rotor is as wide
+  // as a block): their lines are checked with the planner's resolution as padding, so that the arm clears what
+  // it passes between the states checked, as the transfers do.
+  const double line_padding = kind == GraspKind::Side ? 0.5 * c.options->plan.max_step : 0.0;
+  const auto descend_scene = makeChecker(c, withFingerContacts(c, world, move.block), line_padding);
+  const auto lift_scene = makeChecker(c, withHeldContact(held, pick_support), line_padding);
+  const auto lower_scene = makeChecker(c, withHeldContact(held, move.place_support), line_padding);
+  const auto retreat_scene = makeChecker(c, withFingerContacts(c, after, move.block), line_padding);
 
   // The pre-grasp and pre-place poses end transfers: they must be free on the padded scenes the transfers are
   // planned on.
@@ -358,23 +397,31 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
   plan.scenes_s = secondsSince(t0);
   plan.grasps_s = plan.scenes_s;  // the grasp searches below add theirs, including grasps checked later
 
-  GraspSearch picks(c, from, q, *free_planning, *descend_scene, *lift_scene, plan);
+  GraspSearch picks(c, kind, GraspUse::Pick, from, q, *free_planning, *descend_scene, *lift_scene, *carry_planning, plan);
   const CheckedGrasp* first_pick = picks.at(0);
   std::optional<GraspSearch> places;
-  if (first_pick)
-    places.emplace(c, move.to, first_pick->grasp.q_above, *carry_planning, *lower_scene, *retreat_scene, plan);
+  std::shared_ptr<const CollisionChecker> after_planning;
+  if (first_pick) {
+    after_planning = makeChecker(c, after, transferPadding(c), {move.block}, resolution, resolution);
+    places.emplace(c, kind, GraspUse::Place, move.to, first_pick->grasp.q_above, *carry_planning, *lower_scene,
+                   *retreat_scene, *after_planning, plan);
+  }
   const CheckedGrasp* first_place = places ? places->at(0) : nullptr;
   if (!first_pick || !first_place) {
     const bool pick = !first_pick;
     const std::string what = pick ? "grasp of '" + name + "' at " + formatPoint(from)
                                   : "placement of '" + name + "' at " + formatPoint(move.to);
     // Out of reach and blocked are different faults for the user (move the block, or clear the obstacle).
+    const std::string approach = std::to_string(std::lround(c.options->approach_height * 1e3)) + " mm";
     plan.failure = (pick ? picks.reachable() : places->reachable())
-                       ? "no collision-free top-down " + what + ": every inverse-kinematics solution collides"
-                       : "no top-down " + what + ": out of the arm's reach (no inverse-kinematics solution within "
-                         "the joint limits for the tool pointing down " +
-                         std::to_string(std::lround(c.options->approach_height * 1e3)) + " mm above it)";
-    plan.failure += " (" + std::to_string(c.options->yaw_count) + " yaws x every IK branch tried)";
+                       ? "no collision-free " + std::string(toString(kind)) + " " + what +
+                             ": every inverse-kinematics solution collides"
+                       : "no " + std::string(toString(kind)) + " " + what +
+                             ": out of the arm's reach (no inverse-kinematics solution within the joint limits for the "
+                             "tool " + (kind == GraspKind::TopDown ? "pointing down " + approach + " above it"
+                                                                    : "level " + approach + " beside it") + ")";
+    plan.failure += " (" + std::to_string(c.options->yaw_count) +
+                    (kind == GraspKind::TopDown ? " yaws" : " directions") + " x every IK branch tried)";
     plan.no_grasp = pick;
     return plan;
   }
@@ -394,31 +441,53 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
     }
     for (std::size_t k = 0; const CheckedGrasp* next_place = places->at(k); ++k) {
       const CheckedGrasp& place = *next_place;
-      PlannedMotion carry = planTransfer(c, held, pick.grasp.q_above, place.grasp.q_above, MotionKind::TransferToPlace,
+      PlannedMotion carry = planTransfer(c, held, pick.lines.departure(), place.grasp.q_above, MotionKind::TransferToPlace,
                                          move.index, ok, {});
       plan.planning_s += carry.record.planning_time_s;
       if (!ok) {
         last_failure = "transfer of '" + name + "' to its pre-place pose: " + carry.record.planner + " " +
                        carry.record.status + " (" + carry.record.message + ")";
-        plan.motions = {to_pick, toolMotion(c.robot, pick.line, descend_scene, MotionKind::Descend, move.index, *c.options),
-                        toolMotion(c.robot, pick.line.reversed(), lift_scene, MotionKind::Lift, move.index, *c.options), carry};
+        plan.motions = {to_pick, toolMotion(c.robot, pick.lines.in, descend_scene, MotionKind::Descend, move.index, *c.options),
+                        toolMotion(c.robot, pick.lines.out, lift_scene, MotionKind::Lift, move.index, *c.options), carry};
         continue;
       }
       ArmChoice best{&pick, std::move(to_pick), &place, std::move(carry), 0.0};
       if (c.options->compare_arms) best = fasterArms(c, world, held, q, std::move(best), picks, *places, move, pick_zone, plan);
       plan.motions = {std::move(best.to_pick),
-                      toolMotion(c.robot, best.pick->line, descend_scene, MotionKind::Descend, move.index, *c.options),
-                      toolMotion(c.robot, best.pick->line.reversed(), lift_scene, MotionKind::Lift, move.index, *c.options),
+                      toolMotion(c.robot, best.pick->lines.in, descend_scene, MotionKind::Descend, move.index, *c.options),
+                      toolMotion(c.robot, best.pick->lines.out, lift_scene, MotionKind::Lift, move.index, *c.options),
                       std::move(best.carry),
-                      toolMotion(c.robot, best.place->line, lower_scene, MotionKind::Lower, move.index, *c.options),
-                      toolMotion(c.robot, best.place->line.reversed(), retreat_scene, MotionKind::Retreat, move.index, *c.options)};
-      plan.q_end = best.place->grasp.q_above;
+                      toolMotion(c.robot, best.place->lines.in, lower_scene, MotionKind::Lower, move.index, *c.options),
+                      toolMotion(c.robot, best.place->lines.out, retreat_scene, MotionKind::Retreat, move.index, *c.options)};
+      plan.q_end = best.place->lines.departure();
+      plan.grasp = kind;
       plan.ok = true;
       return plan;
     }
   }
   plan.failure = last_failure;
   return plan;
+}
+
+}  // namespace
+
+MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVector& q, const MoveSpec& move) {
+  MovePlan top = planPickPlaceWith(c, world, q, move, GraspKind::TopDown);
+  if (top.ok || !c.options->side_grasps) return top;
+  MovePlan side = planPickPlaceWith(c, world, q, move, GraspKind::Side);
+  for (MovePlan* p : {&side, &top}) {
+    const MovePlan& other = p == &side ? top : side;
+    p->grasps_s += other.grasps_s;
+    p->planning_s += other.planning_s;
+    p->scenes_s += other.scenes_s;
+    p->ik_s += other.ik_s;
+    p->tool_lines_s += other.tool_lines_s;
+  }
+  if (side.ok) return side;
+  // The top-down failure is the one to show (the side grasps are the fallback), with what the side ones met.
+  top.failure += "; from the side: " + side.failure;
+  top.no_grasp = top.no_grasp && side.no_grasp;
+  return top;
 }
 
 }  // namespace puma_blocks

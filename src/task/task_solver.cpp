@@ -253,6 +253,7 @@ bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) 
       mp = std::move(attempt);
       if (mp.ok) {
         rec.to = to;
+        rec.grasp = toString(mp.grasp);
         break;
       }
       if (tried == 1) first_failure = mp.failure;

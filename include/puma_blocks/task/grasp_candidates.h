@@ -1,7 +1,15 @@
 #pragma once
-// Top-down grasps of an upright cylinder: the tool's z axis points down through the block's axis, the tool
-// point at the block's centre; the yaw about the vertical is free, so several yaws and every IK branch are tried.
+// Grasps of an upright cylinder, two kinds:
+// - top-down: the tool's z axis points down through the block's axis, the tool point at the block's centre; the
+//   yaw about the vertical is free;
+// - side: the tool's z axis is horizontal and points at the block's axis, the jaws either side of it; the
+//   direction of approach about the block is free. The jaws close on the block's upper half (kSideGraspRise above
+//   its centre): the wrist's rotor is as wide as a block, and at mid-height it would touch the table under a
+//   block standing on it. Side grasps reach blocks that a top-down approach cannot: under the shelf, or on top of
+//   a tall stack.
+// Several yaws (or directions) and every IK branch are tried.
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,30 +21,73 @@
 
 namespace puma_blocks {
 
-/// \brief One way to hold a block at a place, seen from above: the IK solution with the tool `approach_height`
-/// above the block centre. The vertical line down to the block is built on demand (approachLine), since most
-/// candidates are never needed.
-struct TopDownGrasp {
-  double yaw = 0.0;          ///< rad, about world z
+/// \brief From above or from the side (see the file comment).
+enum class GraspKind { TopDown, Side };
+
+/// \brief "top-down" or "side".
+const char* toString(GraspKind kind);
+
+/// \brief m: how far above the block's centre a side grasp's tool point is (see the file comment).
+inline constexpr double kSideGraspRise = 0.015;
+
+/// \brief What the grasp is for: a pick takes the block off what it stands on, a place sets it down.
+enum class GraspUse { Pick, Place };
+
+/// \brief One way to hold a block at a place: the IK solution where the straight tool motion to the block
+/// begins. The lines themselves are built on demand (graspLines), since most candidates are never needed.
+/// - Top-down: the approach pose is `approach_height` above the block centre; the tool goes down to it and back
+///   up the same line.
+/// - Side, pick: the approach pose is `approach_height` out from the block centre, level with it; the tool goes
+///   in, lifts the block by the set-down height, and backs out at that height.
+/// - Side, place: the approach pose is out and the set-down height up; the tool goes in, sets the block down
+///   vertically, and backs out level with it.
+struct Grasp {
+  GraspKind kind = GraspKind::TopDown;
+  GraspUse use = GraspUse::Pick;
+  /// rad about world z: top-down, the tool's yaw; side, the azimuth of the direction the tool moves in.
+  double yaw = 0.0;
   IkBranch branch;
-  JointVector q_above{};     ///< tool point `approach_height` above the block centre
-  Pose above;                ///< tool pose there, base frame
-  Pose contact;              ///< tool pose at the block centre, base frame
+  JointVector q_above{};  ///< where the approach begins (a transfer's end), on `branch`
+  Pose above;             ///< tool pose there, base frame
+  Pose contact;           ///< tool pose holding the block, base frame
+  double set_down = 0.0;  ///< m: side grasps' vertical lift or set-down at the contact
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< the world's vertical in the base frame
 };
 
-/// \brief The straight line from the grasp's approach pose down to the block on the grasp's branch, or nullopt
-/// when the branch cannot follow it within the limits.
-std::optional<ToolLine> approachLine(const RobotModel& model, const TopDownGrasp& grasp);
+/// \brief The straight tool motions of a grasp: `in` from the approach pose to the contact (the arm rests at
+/// its end), `out` from the contact to where the next transfer begins. One line each for a top-down grasp, up
+/// to two for a side grasp (a horizontal line and the short vertical one at the block).
+struct GraspLines {
+  std::vector<ToolLine> in, out;
+  /// Where the next transfer starts: the end of `out`.
+  const JointVector& departure() const { return out.back().qTo(); }
+};
+
+/// \brief The grasp's lines on its branch, or nullopt when the branch cannot follow one of them within the limits.
+std::optional<GraspLines> graspLines(const RobotModel& model, const Grasp& grasp);
 
 /// \brief World pose of a tool pointing straight down at `point` with the given yaw.
 Pose topDownToolPose(const Eigen::Vector3d& point, double yaw);
+
+/// \brief World pose of a tool pointing horizontally along azimuth `yaw` at `point`, its jaws level either side
+/// of it and its x axis straight down.
+Pose sideToolPose(const Eigen::Vector3d& point, double yaw);
+
+/// \brief The pose of a block held with a grasp of this kind, in the tool frame (WorldState::held_in_tool).
+Pose heldInTool(GraspKind kind);
 
 /// \brief Every top-down grasp of a block centred at `block_centre` (world frame) reachable within the joint
 /// limits for `yaw_count` yaws evenly spread over a full turn (kinematics only: collisions are the caller's, who
 /// knows what is held and what may touch). Sorted by the joint distance
 /// of q_above from `reference`, nearest first.
-std::vector<TopDownGrasp> topDownGrasps(const RobotModel& model, const Pose& base_pose,
-                                        const Eigen::Vector3d& block_centre, double approach_height, int yaw_count,
-                                        const JointVector& reference);
+std::vector<Grasp> topDownGrasps(const RobotModel& model, const Pose& base_pose, const Eigen::Vector3d& block_centre,
+                                 double approach_height, int yaw_count, const JointVector& reference,
+                                 GraspUse use = GraspUse::Pick);
+
+/// \brief Every side grasp of a block centred at `block_centre` for `yaw_count` directions of approach evenly
+/// spread over a full turn, reachable within the joint limits at the approach pose; sorted like topDownGrasps.
+std::vector<Grasp> sideGrasps(const RobotModel& model, const Pose& base_pose, const Eigen::Vector3d& block_centre,
+                              double approach_distance, double set_down, int yaw_count, const JointVector& reference,
+                              GraspUse use);
 
 }  // namespace puma_blocks

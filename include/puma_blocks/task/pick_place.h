@@ -1,6 +1,6 @@
 #pragma once
 // One move of the task as motions: pick (transfer, descend, close, lift) and place (transfer, lower, open,
-// retreat). Grasps are chosen among top-down candidates, each straight segment checked with the right
+// retreat). Grasps are chosen among top-down candidates, then side ones, each straight segment checked with the right
 // attachments and allowed contacts, and the transfers planned with the user's planner.
 
 #include <memory>
@@ -9,6 +9,7 @@
 
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/scenario/scenario.h"
+#include "puma_blocks/task/grasp_candidates.h"
 #include "puma_blocks/task/motion_record.h"
 #include "puma_blocks/task/task_options.h"
 #include "puma_blocks/trajectory/path_segment.h"
@@ -62,6 +63,7 @@ struct MovePlan {
   std::string failure;
   /// On failure: the block has no grasp where it stands, so no other landing for it can help.
   bool no_grasp = false;
+  GraspKind grasp = GraspKind::TopDown;  ///< how the block was held (at the pick and the place alike)
   std::vector<PlannedMotion> motions;  ///< on failure: those planned before the failing one, plus the failed one
   JointVector q_end{};
   double grasps_s = 0.0, planning_s = 0.0;

@@ -30,7 +30,11 @@ struct TaskOptions {
   std::string strategy = "optimal";  ///< one of strategyNames(): "optimal", "seed", "table", "seed-rule"
   PlanOptions plan;                  ///< planner, parameters, time limit per transfer, base seed, resolution
   double approach_height = 0.08;     ///< m: pre-grasp / pre-place tool height above the block centre
-  int yaw_count = 12;                ///< grasp yaws tried over a full turn
+  int yaw_count = 12;                ///< grasp yaws (top-down) and directions of approach (side) over a full turn
+  /// Grasp from the side (GraspKind::Side) where no top-down grasp or placement is free: the tool comes in level
+  /// with the block `approach_height` from it, and lifts it or sets it down by `set_down_height`.
+  bool side_grasps = true;
+  double set_down_height = 0.02;     ///< m
   int max_candidates = 4;            ///< pick and place grasps tried per move when a transfer cannot be planned
   /// Also plan each move's transfers for the first free grasp of the other arm (shoulder and elbow) at the pick,
   /// at the place and at both, and keep the pair whose transfers, timed alone, take least time. The nearest grasps
