@@ -55,7 +55,7 @@ class TempDir {
 TEST(ShippedScenarios, AllLoadAndValidateWithAGoalNamingEveryBlock) {
   const std::set<std::string> expected = {"seed-3-scattered", "seed-4-one-stack", "seed-5-two-stacks",
                                           "eight-three-stacks", "twelve-blocks", "near-wall", "crowded-table",
-                                          "no-obstacles-4"};
+                                          "no-obstacles-4", "ten-block-tower"};
   std::set<std::string> found;
   for (const auto& entry : fs::directory_iterator(sourceDir() + "/scenarios")) {
     if (entry.path().extension() != ".yaml") continue;

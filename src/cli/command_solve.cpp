@@ -133,6 +133,7 @@ int runSolve(const std::vector<std::string>& args) {
        "largest distance of a blend from the planned path, rad (joint space)")
       ("margin", po::value<double>()->default_value(TaskOptions{}.margin),
        "clearance kept from the obstacles, the table and other blocks outside the straight tool lines, m")
+      ("top-down-only", "grasp and place every block from above only (no side grasps where that fails)")
       ("planner-only", "plan every transfer with the planner (no straight-motion or via-point try first)")
       ("compare-arms", "also plan each move with the other arm (shoulder, elbow) at the pick and the place, and "
                        "keep the faster transfers (shorter motion on most scenes with the wall, 1.5-2x the planning)")
@@ -148,7 +149,7 @@ int runSolve(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "solve",
                      "SCENARIO [--strategy optimal|seed|table|seed-rule] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--planner-only] [--compare-arms] [--timing blend|stop] [--max-deviation R] [--margin M] "
+                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--top-down-only] [--planner-only] [--compare-arms] [--timing blend|stop] [--max-deviation R] [--margin M] "
                      "[--strict-margin] [--sample-period S] "
                      "[--out DIR] [--html FILE.html] [--quiet]",
                      "Builds the scenario's goal tower: decides the moves, plans every motion, times the trajectory and\n"
@@ -167,6 +168,7 @@ int runSolve(const std::vector<std::string>& args) {
   task.margin = vm["margin"].as<double>();
   task.strict_margin = vm.count("strict-margin") > 0;
   task.planner_only = vm.count("planner-only") > 0;
+  task.side_grasps = vm.count("top-down-only") == 0;
   task.compare_arms = vm.count("compare-arms") > 0;
   if (!(std::isfinite(task.margin) && task.margin >= 0.0))
     throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));

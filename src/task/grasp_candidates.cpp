@@ -132,8 +132,8 @@ std::vector<Grasp> sideGrasps(const RobotModel& model, const Pose& base_pose, co
 Pose heldInTool(GraspKind kind) {
   Pose p = Pose::Identity();
   if (kind == GraspKind::TopDown) return p;  // the tool point at the block centre, the block's axis the tool's z
-  // The block's axis along the tool's x (straight down), its centre kSideGraspRise further along it.
-  p.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  // The block upright (its axis against the tool's x, which points down), its centre kSideGraspRise below the tool point.
+  p.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // block z up
   p.translation() = Eigen::Vector3d(kSideGraspRise, 0.0, 0.0);
   return p;
 }
