@@ -16,11 +16,10 @@ destination at (-0.25, 0.62); docs/seed-report.md):
   two-stacks columns at (0.25, 0.6) (ceil(n/2) blocks) and (0.15, 0.6); goal: the columns' blocks interleaved from
              the bottom (a, b, a, b, ...), which takes blocks off both columns before the tower can start
 When a scene cannot be done as the seed set it up because a block is out of the gripper's reach (its solve with
-seed 1 fails with "no (collision-free) top-down grasp/placement" of a block 0.45 m up or more), the nearest scene
-that can is used instead, in this
-order: the shelf left out (a 9th block's grasp point, 0.51 m up, leaves no room under it); then also the arm's base
-0.1 m higher (a 10th block, 0.57 m up, needs the wrist bent past what the wrist housing allows, |q5| ~95 deg, for
-a top-down grasp anywhere on the table). The CSV says which ("variant"); other failures are kept as failures.
+seed 1 fails with "no (collision-free) top-down grasp/placement" of a block 0.45 m up or more, and no side grasp
+either), the nearest scene that can is used instead, in this order: the shelf left out; then also the arm's base
+0.1 m higher. With side grasps every size from 3 to 10 runs in the seed's own scene; the fallback stays for a
+solver run with --top-down-only. The CSV says which scene ("variant"); other failures are kept as failures.
 
 The scene for each arrangement and size is chosen once, by solving it with the optimal strategy and seed 1.
 

@@ -50,12 +50,27 @@ void printMoves(const TaskResult& r, const TaskOptions& o) {
                 ratio(r.home_duration_s, r.home_bound_s), r.home_zone_bound_s, ratio(r.home_duration_s, r.home_zone_bound_s));
 }
 
+// The recovery's tries, when there was more than the first.
+void printAttempts(const TaskResult& r) {
+  if (r.attempts.size() < 2) return;
+  std::printf("tried %zu ways (--task-time-limit):\n", r.attempts.size());
+  for (const TaskAttempt& a : r.attempts) {
+    if (a.solved)
+      std::printf("  %-28s solved in %d moves (%d beyond the fewest), %.2f s\n", a.what.c_str(), a.moves,
+                  a.moves - r.lower_bound, a.seconds);
+    else
+      std::printf("  %-28s failed at move %d, %.2f s: %s\n", a.what.c_str(), a.moves, a.seconds, a.failure.c_str());
+  }
+}
+
 void printSummary(const TaskResult& r, const TaskOptions& o) {
   std::printf("\n%s: %zu moves (fewest possible: %d), strategy %s, planner %s, seed %llu\n",
-              r.solved ? "solved" : "FAILED", r.moves.size(), r.lower_bound, o.strategy.c_str(),
+              r.solved ? "solved" : "FAILED", r.moves.size(), r.lower_bound,
+              (r.strategy.empty() ? o.strategy : r.strategy).c_str(),
               o.plan.planner.c_str(), static_cast<unsigned long long>(o.plan.seed));
   if (!r.strategy_rule.empty()) std::printf("seed rule: %s\n", r.strategy_rule.c_str());
   if (!r.solved) std::printf("reason: %s\n", r.failure.c_str());
+  printAttempts(r);
   std::printf("motion %.2f s, rest-to-rest lower bound %.2f s (%.2fx), %s timing, minimum clearance %.1f mm "
               "(margin %.1f mm)\n",
               r.duration_s, r.bound_s, ratio(r.duration_s, r.bound_s), o.timing.blend ? "blended" : "stop",
@@ -133,6 +148,9 @@ int runSolve(const std::vector<std::string>& args) {
        "largest distance of a blend from the planned path, rad (joint space)")
       ("margin", po::value<double>()->default_value(TaskOptions{}.margin),
        "clearance kept from the obstacles, the table and other blocks outside the straight tool lines, m")
+      ("task-time-limit", po::value<double>()->default_value(TaskOptions{}.task_time_limit),
+       "when geometry refuses a move, try the task again with alternatives (roomy set-aside spots, the table "
+       "strategy) started within this many seconds of the start; 0: no retries")
       ("top-down-only", "grasp and place every block from above only (no side grasps where that fails)")
       ("planner-only", "plan every transfer with the planner (no straight-motion or via-point try first)")
       ("compare-arms", "also plan each move with the other arm (shoulder, elbow) at the pick and the place, and "
@@ -149,7 +167,7 @@ int runSolve(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "solve",
                      "SCENARIO [--strategy optimal|seed|table|seed-rule] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--top-down-only] [--planner-only] [--compare-arms] [--timing blend|stop] [--max-deviation R] [--margin M] "
+                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--task-time-limit S] [--top-down-only] [--planner-only] [--compare-arms] [--timing blend|stop] [--max-deviation R] [--margin M] "
                      "[--strict-margin] [--sample-period S] "
                      "[--out DIR] [--html FILE.html] [--quiet]",
                      "Builds the scenario's goal tower: decides the moves, plans every motion, times the trajectory and\n"
@@ -169,6 +187,9 @@ int runSolve(const std::vector<std::string>& args) {
   task.strict_margin = vm.count("strict-margin") > 0;
   task.planner_only = vm.count("planner-only") > 0;
   task.side_grasps = vm.count("top-down-only") == 0;
+  task.task_time_limit = vm["task-time-limit"].as<double>();
+  if (!(std::isfinite(task.task_time_limit) && task.task_time_limit >= 0.0))
+    throw UsageError("--task-time-limit: expected seconds >= 0, got " + std::to_string(task.task_time_limit));
   task.compare_arms = vm.count("compare-arms") > 0;
   if (!(std::isfinite(task.margin) && task.margin >= 0.0))
     throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));

@@ -112,7 +112,18 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
   j["scenario"] = scenario.name;
   j["scenario_file"] = scenario.file.empty() ? "" : std::filesystem::absolute(scenario.file).lexically_normal().string();
   j["urdf"] = robot.source();
-  j["strategy"] = options.strategy;
+  j["strategy"] = r.strategy.empty() ? options.strategy : r.strategy;
+  if (r.roomy_spots > 0.0) j["roomy_spots_m"] = r.roomy_spots;
+  if (r.attempts.size() > 1) {
+    Json attempts = Json::array();
+    for (const TaskAttempt& a : r.attempts) {
+      Json x = {{"what", a.what}, {"strategy", a.strategy}, {"roomy_spots_m", a.roomy_spots}, {"solved", a.solved},
+                {"moves", a.moves}, {"seconds", a.seconds}};
+      if (!a.solved) x["failure"] = a.failure;
+      attempts.push_back(x);
+    }
+    j["attempts"] = attempts;
+  }
   if (!r.strategy_rule.empty()) j["strategy_rule"] = r.strategy_rule;
   j["planner"] = options.plan.planner;
   j["seed"] = options.plan.seed;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "puma_blocks/common/cancellation.h"
 #include "puma_blocks/common/input_error.h"
 #include "puma_blocks/model/forward_kinematics.h"
 #include "puma_blocks/task/grasp_candidates.h"
@@ -110,6 +111,8 @@ class TaskRun {
  private:
   JointVector startConfiguration() const;
   Landing landing(const Move& move, const BlocksState& state) const;
+  std::vector<Eigen::Vector2d> roomySpots(const std::vector<Eigen::Vector2d>& spots, int moving,
+                                          const BlocksState& state) const;
   bool executeMoves(const Plan& plan, BlocksState state, JointVector& q);
   MovePlan planWithMargin(const JointVector& q, const MoveSpec& spec, MoveRecord& rec);
   void record(int move_index, std::vector<PlannedMotion> motions);
@@ -180,13 +183,31 @@ Landing TaskRun::landing(const Move& move, const BlocksState& state) const {
       // Nearest first, but each candidate a block's width and margin from those before it: the grid's neighbours
       // of a spot the arm cannot place at mostly fail for the same reason (the wall, a neighbour), so the next
       // try should be somewhere else.
-      for (const Eigen::Vector2d& xy :
-           packSpots(freeTableSpots(scenario_, occupied, scenario_.goal->at, near), scenario_.block_radius))
+      std::vector<Eigen::Vector2d> spots = freeTableSpots(scenario_, occupied, scenario_.goal->at, near);
+      if (options_.roomy_spots > 0.0) spots = roomySpots(spots, move.block, state);
+      for (const Eigen::Vector2d& xy : packSpots(spots, scenario_.block_radius))
         l.candidates.push_back(Eigen::Vector3d(xy.x(), xy.y(), z0));
       break;
     }
   }
   return l;
+}
+
+// The spots at least TaskOptions::roomy_spots from every block not yet in the tower (but `moving`), in their order;
+// all of them where none is that far.
+std::vector<Eigen::Vector2d> TaskRun::roomySpots(const std::vector<Eigen::Vector2d>& spots, int moving,
+                                                 const BlocksState& state) const {
+  std::vector<bool> placed(world_.block_positions.size(), false);
+  for (int b : state.destination) placed[static_cast<std::size_t>(b)] = true;
+  std::vector<Eigen::Vector2d> roomy;
+  for (const Eigen::Vector2d& xy : spots) {
+    bool ok = true;
+    for (std::size_t b = 0; b < world_.block_positions.size() && ok; ++b)
+      if (!placed[b] && static_cast<int>(b) != moving)
+        ok = (world_.block_positions[b].head<2>() - xy).norm() >= options_.roomy_spots;
+    if (ok) roomy.push_back(xy);
+  }
+  return roomy.empty() ? spots : roomy;
 }
 
 void TaskRun::record(int move_index, std::vector<PlannedMotion> motions) {
@@ -307,6 +328,8 @@ TaskResult TaskRun::run() {
   const Plan plan = planMoves(task_.problem, options_.strategy);
   result_.timing.strategy_s = secondsSince(ts);
   result_.lower_bound = plan.lower_bound;
+  result_.strategy = options_.strategy;
+  result_.roomy_spots = options_.roomy_spots;
   result_.strategy_rule = plan.rule;
   for (std::size_t id = 0; id < task_.problem.spot_stack.size(); ++id)
     spot_xy_[static_cast<int>(id)] = task_.stacks[task_.problem.spot_stack[id]].base;
@@ -559,9 +582,57 @@ void TaskRun::checkGoal() {
 
 }  // namespace
 
+namespace {
+
+TaskAttempt attemptOf(const std::string& what, const TaskOptions& o, const TaskResult& r, double seconds) {
+  TaskAttempt a{what, o.strategy, o.roomy_spots, r.solved, static_cast<int>(r.moves.size()), r.failure, seconds};
+  if (!r.solved && r.failed_move >= 0) a.moves = r.failed_move + 1;
+  return a;
+}
+
+// The alternatives the recovery tries after the task as asked, in order.
+std::vector<std::pair<std::string, TaskOptions>> alternatives(const TaskOptions& asked) {
+  std::vector<std::pair<std::string, TaskOptions>> out;
+  TaskOptions o = asked;
+  if (asked.roomy_spots <= 0.0) {
+    o.roomy_spots = kRoomySpot;
+    out.emplace_back("roomy spots", o);
+  }
+  if (asked.strategy != "table") {
+    o = asked;
+    o.strategy = "table";
+    out.emplace_back("table strategy", o);
+    if (asked.roomy_spots <= 0.0) {
+      o.roomy_spots = kRoomySpot;
+      out.emplace_back("table strategy, roomy spots", o);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 TaskResult solveTask(std::shared_ptr<const RobotModel> robot, const Scenario& scenario,
                      const SelfCollisionMatrix& self_collision, const TaskOptions& options) {
-  return TaskRun(std::move(robot), scenario, self_collision, options).run();
+  const Clock::time_point t0 = Clock::now();
+  TaskResult first = TaskRun(robot, scenario, self_collision, options).run();
+  first.attempts.push_back(attemptOf("as asked", options, first, secondsSince(t0)));
+  // Only a move that geometry refused is worth another try: not a strategy without a plan, nor an interruption.
+  const bool retry = !first.solved && first.failed_move >= 0 && options.task_time_limit > 0.0 && !cancelRequested();
+  if (!retry) return first;
+  for (const auto& [what, alternative] : alternatives(options)) {
+    if (secondsSince(t0) >= options.task_time_limit || cancelRequested()) break;
+    const Clock::time_point ta = Clock::now();
+    TaskResult r = TaskRun(robot, scenario, self_collision, alternative).run();
+    first.attempts.push_back(attemptOf(what, alternative, r, secondsSince(ta)));
+    if (r.solved) {
+      r.attempts = std::move(first.attempts);
+      r.timing.total_s = secondsSince(t0);
+      return r;
+    }
+  }
+  first.timing.total_s = secondsSince(t0);
+  return first;
 }
 
 }  // namespace puma_blocks

@@ -3,9 +3,10 @@
 // - top-down: the tool's z axis points down through the block's axis, the tool point at the block's centre; the
 //   yaw about the vertical is free;
 // - side: the tool's z axis is horizontal and points at the block's axis, the jaws either side of it; the
-//   direction of approach about the block is free. The jaws close on the block's upper half (kSideGraspRise above
-//   its centre): the wrist's rotor is as wide as a block, and at mid-height it would touch the table under a
-//   block standing on it. Side grasps reach blocks that a top-down approach cannot: under the shelf, or on top of
+//   direction of approach about the block is free. The jaws close on the top of the block (kSideGraspRise above
+//   its centre, the 2 cm jaws holding its top 1.5 cm): the wrist (link 5) is 9 cm across, and with the tool level
+//   any lower it would touch the table under a block standing on it (measured at 1.5 cm: every side grasp of a
+//   table block of the seed's scene collided, most of them link 5 with the table). Side grasps reach blocks that a top-down approach cannot: under the shelf, or on top of
 //   a tall stack.
 // Several yaws (or directions) and every IK branch are tried.
 
@@ -28,7 +29,7 @@ enum class GraspKind { TopDown, Side };
 const char* toString(GraspKind kind);
 
 /// \brief m: how far above the block's centre a side grasp's tool point is (see the file comment).
-inline constexpr double kSideGraspRise = 0.015;
+inline constexpr double kSideGraspRise = 0.025;
 
 /// \brief What the grasp is for: a pick takes the block off what it stands on, a place sets it down.
 enum class GraspUse { Pick, Place };

@@ -25,6 +25,11 @@ inline TimingOptions taskTiming() {
   return t;
 }
 
+/// \brief m: how far the recovery keeps set-aside spots from the blocks still to pick (TaskOptions::roomy_spots):
+/// far enough that a top-down or side grasp of either does not meet the other (the gripper reaches 5.5 cm to
+/// each side of the tool point, the wrist 4.5 cm).
+inline constexpr double kRoomySpot = 0.15;
+
 /// \brief Settings of a task solve. Plain struct with defaults.
 struct TaskOptions {
   std::string strategy = "optimal";  ///< one of strategyNames(): "optimal", "seed", "table", "seed-rule"
@@ -58,6 +63,16 @@ struct TaskOptions {
   /// Tool height (m) above each grasp and release within which the tool moves straight along the vertical:
   /// corners below it are rounded by no more than kStraightDeviation, so the tool stays on the line.
   double straight_height = 0.05;
+  /// m: a new set-aside spot on the table kept at least this far (centre to centre) from every block not yet in
+  /// the tower, where the table has such a spot; 0: only clear of them by TableSpotOptions::margin (the default,
+  /// nearest the block). Kept roomy, the blocks left to pick keep their grasps free of what was set down beside
+  /// them; by default the shortest motions win, and the solver's recovery turns this on (task_time_limit).
+  double roomy_spots = 0.0;
+  /// s: when a move fails for want of a grasp, a placement or a path, the solver tries the task again with
+  /// alternatives (set-aside spots kept kRoomySpot from the blocks still to pick; the table strategy, which sets
+  /// every block aside on the table; both), each started only within this much time from the start of the solve
+  /// and kept if it solves. 0: no recovery.
+  double task_time_limit = 10.0;
   /// Called with one line of progress per move (may be empty).
   std::function<void(const std::string&)> progress;
 };

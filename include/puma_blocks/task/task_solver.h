@@ -56,12 +56,25 @@ struct TaskTiming {
   double tool_lines_s = 0.0;  ///< straight tool lines (IK along them) with their checks
 };
 
+/// \brief One try of the task by the solver's recovery (TaskOptions::task_time_limit): what it changed, and how it went.
+struct TaskAttempt {
+  std::string what;     ///< "as asked", "roomy spots", "table strategy", "table strategy, roomy spots"
+  std::string strategy;      ///< the strategy it ran (TaskOptions::strategy)
+  double roomy_spots = 0.0;  ///< m (TaskOptions::roomy_spots)
+  bool solved = false;       ///< whether it built the tower
+  int moves = 0;         ///< planned (solved) or the failing move's number
+  std::string failure;   ///< empty when solved
+  double seconds = 0.0;  ///< wall time of the try
+};
+
 /// \brief Outcome of a solve. A failure is a value: which move, why, and everything planned before it.
 struct TaskResult {
   bool solved = false;
   std::string failure;       ///< why it failed (empty when solved)
   int failed_move = -1;      ///< index of the move that failed, -1 if none or before any move
   int lower_bound = 0;       ///< fewest moves possible (from the blocks world)
+  std::string strategy;      ///< the strategy whose moves these are (the recovery may have changed it)
+  double roomy_spots = 0.0;  ///< m: TaskOptions::roomy_spots these moves were planned with
   std::string strategy_rule;  ///< seed-rule only: which approach the report's rule took, and why (Plan::rule)
   std::vector<MoveRecord> moves;
   std::vector<TaskEvent> events;
@@ -81,7 +94,10 @@ struct TaskResult {
   std::uint64_t checked_states = 0;  ///< states the final re-check checked one by one
   std::uint64_t recheck_bounds = 0;  ///< distance bounds by which it proved stretches free (trajectory_recheck.h)
   std::vector<MotionQuery> transfers;  ///< every planned transfer as a stand-alone query, in order
-  TaskTiming timing;
+  /// Every try, the first as asked: one entry when it solved or no recovery was tried. Solved by a later one, the
+  /// result is that one's and its extra moves (beyond lower_bound) are what the geometry forced.
+  std::vector<TaskAttempt> attempts;
+  TaskTiming timing;  ///< of the try kept; total_s is the whole solve, every try included
 };
 
 /// \brief Solves the scenario's goal. \throws InputError for a scenario without a goal, an unknown strategy, a
