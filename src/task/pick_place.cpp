@@ -219,20 +219,37 @@ class GraspSearch {
   }
 
  private:
-  std::optional<GraspLines> checkedLines(const Grasp& g) const {
+  std::optional<GraspLines> checkedLines(const Grasp& g) {
     const double step = c_.options->plan.max_step;
-    if (!approach_.isValid(g.q_above)) return std::nullopt;
+    if (!approach_.isValid(g.q_above)) return rejected(rejected_.approach);
     std::optional<GraspLines> lines = graspLines(*c_.robot, g);
-    if (!lines) return std::nullopt;
+    if (!lines) return rejected(rejected_.line_reach);
     const JointVector& contact = lines->in.back().qTo();
-    if (!in_.isValid(contact) || !out_.isValid(contact)) return std::nullopt;
+    if (!in_.isValid(contact) || !out_.isValid(contact)) return rejected(rejected_.line_collides);
     for (const ToolLine& line : lines->in)
-      if (!line.valid(in_, step)) return std::nullopt;
+      if (!line.valid(in_, step)) return rejected(rejected_.line_collides);
     for (const ToolLine& line : lines->out)
-      if (!line.valid(out_, step)) return std::nullopt;
-    if (g.kind == GraspKind::Side && !departure_.isValid(lines->departure())) return std::nullopt;
+      if (!line.valid(out_, step)) return rejected(rejected_.line_collides);
+    if (g.kind == GraspKind::Side && !departure_.isValid(lines->departure())) return rejected(rejected_.approach);
     return lines;
   }
+
+  static std::optional<GraspLines> rejected(int& count) {
+    ++count;
+    return std::nullopt;
+  }
+
+ public:
+  /// Why the candidates checked so far were turned down, for failure reports.
+  struct Rejections {
+    int approach = 0;       ///< the approach pose (or a side grasp's departure) collides
+    int line_reach = 0;     ///< the branch cannot follow a straight line (reach, a singularity, the limits)
+    int line_collides = 0;  ///< a straight line collides
+  };
+  const Rejections& rejections() const { return rejected_; }
+
+ private:
+  Rejections rejected_;
 
   const TaskContext& c_;
   const CollisionChecker &approach_, &in_, &out_, &departure_;
@@ -244,6 +261,18 @@ class GraspSearch {
 
   static int armOf(const Grasp& g) { return g.branch.index() & 3; }
 };
+
+// Why no candidate served: "every inverse-kinematics solution collides" when all collided, else how many were
+// turned down for what (most often, at the edge of the reach, the straight line leaves it).
+std::string rejectionText(const GraspSearch::Rejections& r) {
+  if (r.line_reach == 0) return "every inverse-kinematics solution collides";
+  std::string text = "of " + std::to_string(r.approach + r.line_reach + r.line_collides) +
+                     " inverse-kinematics solutions, " + std::to_string(r.line_reach) +
+                     " cannot follow the straight tool line (out of reach, a singularity or the joint limits on the way)";
+  if (r.approach > 0) text += ", " + std::to_string(r.approach) + " collide at the approach";
+  if (r.line_collides > 0) text += ", " + std::to_string(r.line_collides) + " collide on the line";
+  return text;
+}
 
 // A pick and a place with the transfers to them.
 struct ArmChoice {
@@ -414,8 +443,8 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
     // Out of reach and blocked are different faults for the user (move the block, or clear the obstacle).
     const std::string approach = std::to_string(std::lround(c.options->approach_height * 1e3)) + " mm";
     plan.failure = (pick ? picks.reachable() : places->reachable())
-                       ? "no collision-free " + std::string(toString(kind)) + " " + what +
-                             ": every inverse-kinematics solution collides"
+                       ? "no collision-free " + std::string(toString(kind)) + " " + what + ": " +
+                             rejectionText(pick ? picks.rejections() : places->rejections())
                        : "no " + std::string(toString(kind)) + " " + what +
                              ": out of the arm's reach (no inverse-kinematics solution within the joint limits for the "
                              "tool " + (kind == GraspKind::TopDown ? "pointing down " + approach + " above it"
