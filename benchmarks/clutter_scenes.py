@@ -89,7 +89,7 @@ def solve(binary, path, extra, out_dir):
 
 def reason_class(failure):
     """The failure without its numbers and names, to group alike ones."""
-    text = re.sub(r"'[^']*'", "'X'", failure)
+    text = re.sub(r"'[A-Za-z0-9_-]*'", "'X'", failure)  # block names, not the apostrophe of "arm's"
     text = re.sub(r"\([^()]*\d[^()]*\)", "(...)", text)
     text = re.sub(r"move \d+ of \d+", "move k of n", text)
     return re.sub(r"\d+(\.\d+)?", "N", text)
