@@ -167,6 +167,13 @@ struct CheckedGrasp {
 // is used in, going in and coming out) costs more than planning a short transfer.
 class GraspSearch {
  public:
+  /// Why the candidates checked so far were turned down, for failure reports.
+  struct Rejections {
+    int approach = 0;       ///< the approach pose (or a side grasp's departure) collides
+    int line_reach = 0;     ///< the branch cannot follow a straight line (reach, a singularity, the limits)
+    int line_collides = 0;  ///< a straight line collides
+  };
+
   /// `approach_scene`: where the transfer to the grasp ends (padded as transfers are); `in_scene`, `out_scene`: the
   /// straight motions' scenes; `departure_scene`: where the next transfer begins, which side grasps move away from
   /// the approach pose (a top-down grasp comes back to it).
@@ -204,6 +211,7 @@ class GraspSearch {
 
   /// Whether inverse kinematics found any pose at all: a failure then says the spot is blocked, not out of reach.
   bool reachable() const { return !candidates_.empty(); }
+  const Rejections& rejections() const { return rejected_; }
 
   /// The i-th grasp whose straight motions are free (at most max_candidates of them), or null.
   const CheckedGrasp* at(std::size_t i) {
@@ -239,18 +247,6 @@ class GraspSearch {
     return std::nullopt;
   }
 
- public:
-  /// Why the candidates checked so far were turned down, for failure reports.
-  struct Rejections {
-    int approach = 0;       ///< the approach pose (or a side grasp's departure) collides
-    int line_reach = 0;     ///< the branch cannot follow a straight line (reach, a singularity, the limits)
-    int line_collides = 0;  ///< a straight line collides
-  };
-  const Rejections& rejections() const { return rejected_; }
-
- private:
-  Rejections rejected_;
-
   const TaskContext& c_;
   const CollisionChecker &approach_, &in_, &out_, &departure_;
   MovePlan& times_;
@@ -258,6 +254,7 @@ class GraspSearch {
   std::size_t next_ = 0;
   std::deque<CheckedGrasp> found_;  // a deque: at() hands out pointers that later calls must not move
   std::deque<CheckedGrasp> other_;  // otherArm's, likewise
+  Rejections rejected_;
 
   static int armOf(const Grasp& g) { return g.branch.index() & 3; }
 };
