@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/common/data_paths.h"
+#include "puma_blocks/model/forward_kinematics.h"
 #include "puma_blocks/scenario/scenario.h"
+#include "puma_blocks/task/grasp_candidates.h"
 #include "puma_blocks/task/task_solver.h"
 #include "puma_blocks/trajectory/limit_check.h"
 
@@ -64,6 +67,29 @@ inline void expectTrajectorySound(const Fixture& f, const TaskResult& r) {
   for (std::size_t j = 0; j < kDof; ++j) {
     EXPECT_NEAR(r.trajectory.points.front().q[j], start[j], 1e-9);
     EXPECT_NEAR(r.trajectory.points.back().q[j], start[j], 1e-9);
+  }
+}
+
+// At every grasp and release the tool, placed by the URDF's chain (not the DH kinematics the IK inverts), holds the
+// block upright at the move's pick or place, as the move's grasp kind says.
+inline void expectBlocksHeldAsReported(const Fixture& f, const TaskResult& r) {
+  ASSERT_EQ(r.events.size(), 2 * r.moves.size());
+  const Pose base = f.scenario.basePose();
+  for (std::size_t k = 0; k < r.moves.size(); ++k) {
+    const MoveRecord& m = r.moves[k];
+    const std::optional<GraspKind> kind = graspKindNamed(m.grasp);
+    ASSERT_TRUE(kind) << m.grasp;
+    for (const TaskEvent* e : {&r.events[2 * k], &r.events[2 * k + 1]}) {
+      EXPECT_EQ(e->block, m.block);
+      LinkPoses poses;
+      computeLinkPoses(*f.robot, r.trajectory.at(e->t).q, poses);
+      const Pose tool = base * poses.pose[static_cast<std::size_t>(f.robot->toolLink())];
+      const Eigen::Vector3d& centre = e == &r.events[2 * k] ? m.from : m.to;
+      EXPECT_LT((e->position - centre).norm(), 1e-9);
+      const Pose held = tool * heldInTool(*kind);
+      EXPECT_LT((held.translation() - centre).norm(), 1e-6) << "move " << k + 1 << " " << e->kind;
+      EXPECT_GT(std::abs(held.linear().col(2).z()), 1.0 - 1e-6) << "move " << k + 1 << ": block not upright";
+    }
   }
 }
 

@@ -151,7 +151,7 @@ int runSolve(const std::vector<std::string>& args) {
       ("task-time-limit", po::value<double>()->default_value(TaskOptions{}.task_time_limit),
        "when geometry refuses a move, try the task again with alternatives (roomy set-aside spots, the table "
        "strategy) started within this many seconds of the start; 0: no retries")
-      ("top-down-only", "grasp and place every block from above only (no side grasps where that fails)")
+      ("top-down-only", "grasp and place every block from above only (no side or angled grasps where that fails)")
       ("planner-only", "plan every transfer with the planner (no straight-motion or via-point try first)")
       ("compare-arms", "also plan each move with the other arm (shoulder, elbow) at the pick and the place, and "
                        "keep the faster transfers (shorter motion on most scenes with the wall, 1.5-2x the planning)")

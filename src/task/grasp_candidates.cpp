@@ -40,7 +40,40 @@ Pose raised(const Pose& p, const Grasp& g, double dz) {
 
 }  // namespace
 
-const char* toString(GraspKind kind) { return kind == GraspKind::TopDown ? "top-down" : "side"; }
+const char* toString(GraspKind kind) {
+  switch (kind) {
+    case GraspKind::Side: return "side";
+    case GraspKind::Angled: return "angled";
+    default: return "top-down";
+  }
+}
+
+std::optional<GraspKind> graspKindNamed(const std::string& name) {
+  for (GraspKind kind : {GraspKind::TopDown, GraspKind::Side, GraspKind::Angled})
+    if (name == toString(kind)) return kind;
+  return std::nullopt;
+}
+
+double graspTilt(GraspKind kind) {
+  switch (kind) {
+    case GraspKind::Side: return M_PI / 2;
+    case GraspKind::Angled: return M_PI / 4;
+    default: return 0.0;
+  }
+}
+
+double graspRise(GraspKind kind) { return kind == GraspKind::Side ? kSideGraspRise : 0.0; }
+
+namespace {
+
+// sin and cos of the kind's tilt, exact for the level tool (a side grasp's pose has no rounding in its z).
+Eigen::Vector2d tiltSinCos(GraspKind kind) {
+  if (kind == GraspKind::Side) return {1.0, 0.0};
+  const double t = graspTilt(kind);
+  return {std::sin(t), std::cos(t)};
+}
+
+}  // namespace
 
 Pose topDownToolPose(const Eigen::Vector3d& point, double yaw) {
   Pose p = Pose::Identity();
@@ -51,10 +84,11 @@ Pose topDownToolPose(const Eigen::Vector3d& point, double yaw) {
   return p;
 }
 
-Pose sideToolPose(const Eigen::Vector3d& point, double yaw) {
-  // z along the approach, y horizontal across it (the jaws close along y, so they meet the cylinder's sides),
-  // x = y cross z: straight down. Held the other way up is the same pose with joint 6 half a turn on.
-  const Eigen::Vector3d z(std::cos(yaw), std::sin(yaw), 0.0);
+Pose tiltedToolPose(const Eigen::Vector3d& point, double yaw, GraspKind kind) {
+  // z towards the block, y level across the azimuth (the jaws close along y, so they meet the cylinder's sides),
+  // x = y cross z. Held the other way up is the same pose with joint 6 half a turn on.
+  const Eigen::Vector2d t = tiltSinCos(kind);
+  const Eigen::Vector3d z(t[0] * std::cos(yaw), t[0] * std::sin(yaw), -t[1]);
   const Eigen::Vector3d y(-std::sin(yaw), std::cos(yaw), 0.0);
   Pose p = Pose::Identity();
   p.linear().col(0) = y.cross(z);
@@ -105,24 +139,24 @@ std::vector<Grasp> topDownGrasps(const RobotModel& model, const Pose& base_pose,
   return grasps;
 }
 
-std::vector<Grasp> sideGrasps(const RobotModel& model, const Pose& base_pose, const Eigen::Vector3d& block_centre,
-                              double approach_distance, double set_down, int yaw_count, const JointVector& reference,
-                              GraspUse use) {
+std::vector<Grasp> tiltedGrasps(const RobotModel& model, const Pose& base_pose, const Eigen::Vector3d& block_centre,
+                                GraspKind kind, double approach_distance, double set_down, int yaw_count,
+                                const JointVector& reference, GraspUse use) {
   std::vector<Grasp> grasps;
   const Pose world_to_base = base_pose.inverse();
-  const Eigen::Vector3d point = block_centre + Eigen::Vector3d(0, 0, kSideGraspRise);
+  const Eigen::Vector3d point = block_centre + Eigen::Vector3d(0, 0, graspRise(kind));
   for (int k = 0; k < yaw_count; ++k) {
     Grasp g;
-    g.kind = GraspKind::Side;
+    g.kind = kind;
     g.use = use;
     g.yaw = 2.0 * M_PI * k / yaw_count;
     g.set_down = set_down;
     g.up = world_to_base.linear() * Eigen::Vector3d::UnitZ();
-    const Eigen::Vector3d direction(std::cos(g.yaw), std::sin(g.yaw), 0.0);
-    const Eigen::Vector3d start =
-        point - approach_distance * direction + Eigen::Vector3d(0, 0, use == GraspUse::Place ? set_down : 0.0);
-    g.contact = world_to_base * sideToolPose(point, g.yaw);
-    g.above = world_to_base * sideToolPose(start, g.yaw);
+    const Pose contact = tiltedToolPose(point, g.yaw, kind);
+    const Eigen::Vector3d start = point - approach_distance * contact.linear().col(2) +
+                                  Eigen::Vector3d(0, 0, use == GraspUse::Place ? set_down : 0.0);
+    g.contact = world_to_base * contact;
+    g.above = world_to_base * tiltedToolPose(start, g.yaw, kind);
     addIkSolutions(model, g, reference, grasps);
   }
   sortByDistance(grasps, reference);
@@ -132,9 +166,14 @@ std::vector<Grasp> sideGrasps(const RobotModel& model, const Pose& base_pose, co
 Pose heldInTool(GraspKind kind) {
   Pose p = Pose::Identity();
   if (kind == GraspKind::TopDown) return p;  // the tool point at the block centre, the block's axis the tool's z
-  // The block upright (its axis against the tool's x, which points down), its centre kSideGraspRise below the tool point.
-  p.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // block z up
-  p.translation() = Eigen::Vector3d(kSideGraspRise, 0.0, 0.0);
+  // The block upright: the world's vertical is (-sin t, 0, -cos t) in the tool frame; its centre graspRise below
+  // the tool point. A side grasp: the block's axis against the tool's x, which points down.
+  const Eigen::Vector2d t = tiltSinCos(kind);
+  const Eigen::Vector3d down(t[0], 0.0, t[1]);
+  p.linear().col(2) = -down;
+  p.linear().col(1) = Eigen::Vector3d::UnitY();
+  p.linear().col(0) = p.linear().col(1).cross(p.linear().col(2));
+  p.translation() = graspRise(kind) * down;
   return p;
 }
 

@@ -185,7 +185,8 @@ class GraspSearch {
     const TaskOptions& o = *c.options;
     candidates_ = kind == GraspKind::TopDown
                       ? topDownGrasps(*c.robot, c.base, centre, o.approach_height, o.yaw_count, near, use)
-                      : sideGrasps(*c.robot, c.base, centre, o.approach_height, o.set_down_height, o.yaw_count, near, use);
+                      : tiltedGrasps(*c.robot, c.base, centre, kind, o.approach_height, o.set_down_height, o.yaw_count, near,
+                                     use);
     times_.ik_s += secondsSince(t0);
     times_.grasps_s += secondsSince(t0);
   }
@@ -238,7 +239,7 @@ class GraspSearch {
       if (!line.valid(in_, step)) return rejected(rejected_.line_collides);
     for (const ToolLine& line : lines->out)
       if (!line.valid(out_, step)) return rejected(rejected_.line_collides);
-    if (g.kind == GraspKind::Side && !departure_.isValid(lines->departure())) return rejected(rejected_.approach);
+    if (g.kind != GraspKind::TopDown && !departure_.isValid(lines->departure())) return rejected(rejected_.approach);
     return lines;
   }
 
@@ -269,6 +270,15 @@ std::string rejectionText(const GraspSearch::Rejections& r) {
   if (r.approach > 0) text += ", " + std::to_string(r.approach) + " collide at the approach";
   if (r.line_collides > 0) text += ", " + std::to_string(r.line_collides) + " collide on the line";
   return text;
+}
+
+// How the tool stands at the approach pose, for "out of reach" failures.
+std::string toolDescription(GraspKind kind, const std::string& approach) {
+  switch (kind) {
+    case GraspKind::Side: return "level " + approach + " beside it";
+    case GraspKind::Angled: return "pointing down at 45 degrees " + approach + " from it";
+    default: return "pointing down " + approach + " above it";
+  }
 }
 
 // A pick and a place with the transfers to them.
@@ -405,7 +415,7 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
   // Side grasps pass close to the table and the blocks below at the block's height (the wrist's rotor is as wide
   // as a block): their lines are checked with the planner's resolution as padding, so that the arm clears what
   // it passes between the states checked, as the transfers do.
-  const double line_padding = kind == GraspKind::Side ? 0.5 * c.options->plan.max_step : 0.0;
+  const double line_padding = kind != GraspKind::TopDown ? 0.5 * c.options->plan.max_step : 0.0;
   const auto descend_scene = makeChecker(c, withFingerContacts(c, world, move.block), line_padding);
   const auto lift_scene = makeChecker(c, withHeldContact(held, pick_support), line_padding);
   const auto lower_scene = makeChecker(c, withHeldContact(held, move.place_support), line_padding);
@@ -444,8 +454,7 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
                              rejectionText(pick ? picks.rejections() : places->rejections())
                        : "no " + std::string(toString(kind)) + " " + what +
                              ": out of the arm's reach (no inverse-kinematics solution within the joint limits for the "
-                             "tool " + (kind == GraspKind::TopDown ? "pointing down " + approach + " above it"
-                                                                    : "level " + approach + " beside it") + ")";
+                             "tool " + toolDescription(kind, approach) + ")";
     plan.failure += " (" + std::to_string(c.options->yaw_count) +
                     (kind == GraspKind::TopDown ? " yaws" : " directions") + " x every IK branch tried)";
     plan.no_grasp = pick;
@@ -495,25 +504,33 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
   return plan;
 }
 
+// The time spent on the tries that failed counts in the move's times.
+void addTimes(MovePlan& to, const MovePlan& from) {
+  to.grasps_s += from.grasps_s;
+  to.planning_s += from.planning_s;
+  to.scenes_s += from.scenes_s;
+  to.ik_s += from.ik_s;
+  to.tool_lines_s += from.tool_lines_s;
+}
+
 }  // namespace
 
 MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVector& q, const MoveSpec& move) {
-  MovePlan top = planPickPlaceWith(c, world, q, move, GraspKind::TopDown);
-  if (top.ok || !c.options->side_grasps) return top;
-  MovePlan side = planPickPlaceWith(c, world, q, move, GraspKind::Side);
-  for (MovePlan* p : {&side, &top}) {
-    const MovePlan& other = p == &side ? top : side;
-    p->grasps_s += other.grasps_s;
-    p->planning_s += other.planning_s;
-    p->scenes_s += other.scenes_s;
-    p->ik_s += other.ik_s;
-    p->tool_lines_s += other.tool_lines_s;
+  MovePlan plan = planPickPlaceWith(c, world, q, move, GraspKind::TopDown);
+  if (plan.ok || !c.options->side_grasps) return plan;
+  // The top-down failure is the one to show (the others are fallbacks), with what each fallback met. Side grasps
+  // come before angled ones so that what side grasps solve is planned as it was before angled grasps existed.
+  for (GraspKind kind : {GraspKind::Side, GraspKind::Angled}) {
+    MovePlan other = planPickPlaceWith(c, world, q, move, kind);
+    if (other.ok) {
+      addTimes(other, plan);
+      return other;
+    }
+    addTimes(plan, other);
+    plan.failure += std::string(kind == GraspKind::Side ? "; from the side: " : "; angled: ") + other.failure;
+    plan.no_grasp = plan.no_grasp && other.no_grasp;
   }
-  if (side.ok) return side;
-  // The top-down failure is the one to show (the side grasps are the fallback), with what the side ones met.
-  top.failure += "; from the side: " + side.failure;
-  top.no_grasp = top.no_grasp && side.no_grasp;
-  return top;
+  return plan;
 }
 
 }  // namespace puma_blocks

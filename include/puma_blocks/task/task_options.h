@@ -36,8 +36,9 @@ struct TaskOptions {
   PlanOptions plan;                  ///< planner, parameters, time limit per transfer, base seed, resolution
   double approach_height = 0.08;     ///< m: pre-grasp / pre-place tool height above the block centre
   int yaw_count = 12;                ///< grasp yaws (top-down) and directions of approach (side) over a full turn
-  /// Grasp from the side (GraspKind::Side) where no top-down grasp or placement is free: the tool comes in level
-  /// with the block `approach_height` from it, and lifts it or sets it down by `set_down_height`.
+  /// Grasp from the side (GraspKind::Side), then at 45 degrees (GraspKind::Angled), where no top-down grasp or
+  /// placement is free: the tool comes in along its axis from `approach_height` away, and lifts the block or sets
+  /// it down by `set_down_height`.
   bool side_grasps = true;
   double set_down_height = 0.02;     ///< m
   int max_candidates = 4;            ///< pick and place grasps tried per move when a transfer cannot be planned

@@ -25,7 +25,7 @@ struct MoveRecord {
   std::string block;
   Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();  ///< block centre, world
   std::string onto;  ///< "table", "tower", or the name of the block it is put on
-  std::string grasp = "top-down";  ///< how the block was held: "top-down" or "side" (toString(GraspKind))
+  std::string grasp = "top-down";  ///< how the block was held: "top-down", "side" or "angled" (toString(GraspKind))
   std::vector<MotionRecord> motions;
   double t_start = 0.0, t_end = 0.0;
   double planning_time_s = 0.0;  ///< sum over its transfers
