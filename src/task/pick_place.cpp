@@ -504,15 +504,6 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
   return plan;
 }
 
-// The time spent on the tries that failed counts in the move's times.
-void addTimes(MovePlan& to, const MovePlan& from) {
-  to.grasps_s += from.grasps_s;
-  to.planning_s += from.planning_s;
-  to.scenes_s += from.scenes_s;
-  to.ik_s += from.ik_s;
-  to.tool_lines_s += from.tool_lines_s;
-}
-
 }  // namespace
 
 MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVector& q, const MoveSpec& move) {
@@ -523,10 +514,10 @@ MovePlan planPickPlace(TaskContext& c, const WorldState& world, const JointVecto
   for (GraspKind kind : {GraspKind::Side, GraspKind::Angled}) {
     MovePlan other = planPickPlaceWith(c, world, q, move, kind);
     if (other.ok) {
-      addTimes(other, plan);
+      other.addTimesOf(plan);
       return other;
     }
-    addTimes(plan, other);
+    plan.addTimesOf(other);
     plan.failure += std::string(kind == GraspKind::Side ? "; from the side: " : "; angled: ") + other.failure;
     plan.no_grasp = plan.no_grasp && other.no_grasp;
   }

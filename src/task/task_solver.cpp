@@ -225,24 +225,15 @@ void TaskRun::record(int move_index, std::vector<PlannedMotion> motions) {
 // The move with the full margin; where its geometry leaves no room for it, with half, then none (unless strict).
 MovePlan TaskRun::planWithMargin(const JointVector& q, const MoveSpec& spec, MoveRecord& rec) {
   MovePlan plan;
-  double grasps_s = 0.0, planning_s = 0.0, scenes_s = 0.0, ik_s = 0.0, tool_lines_s = 0.0;
   for (double margin : {options_.margin, 0.5 * options_.margin, 0.0}) {
     context_.margin = margin;
-    plan = planPickPlace(context_, world_, q, spec);
-    grasps_s += plan.grasps_s;
-    planning_s += plan.planning_s;
-    scenes_s += plan.scenes_s;
-    ik_s += plan.ik_s;
-    tool_lines_s += plan.tool_lines_s;
+    MovePlan next = planPickPlace(context_, world_, q, spec);
+    next.addTimesOf(plan);
+    plan = std::move(next);
     rec.margin = margin;
     if (plan.ok || options_.strict_margin || options_.margin == 0.0) break;
   }
   context_.margin = options_.margin;
-  plan.grasps_s = grasps_s;
-  plan.planning_s = planning_s;
-  plan.scenes_s = scenes_s;
-  plan.ik_s = ik_s;
-  plan.tool_lines_s = tool_lines_s;
   return plan;
 }
 

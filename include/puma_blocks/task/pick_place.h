@@ -70,6 +70,15 @@ struct MovePlan {
   /// Parts of grasps_s: building the move's collision scenes, the top-down inverse kinematics (every yaw and
   /// branch), and the straight tool lines with the checks of their ends and of every state along them.
   double scenes_s = 0.0, ik_s = 0.0, tool_lines_s = 0.0;
+
+  /// Adds `earlier`'s times to these: the time of tries that failed counts in the move's.
+  void addTimesOf(const MovePlan& earlier) {
+    grasps_s += earlier.grasps_s;
+    planning_s += earlier.planning_s;
+    scenes_s += earlier.scenes_s;
+    ik_s += earlier.ik_s;
+    tool_lines_s += earlier.tool_lines_s;
+  }
 };
 
 /// \brief What the block stands on in `world`: the block right below it, or the table.
