@@ -1,4 +1,5 @@
-// Property: for random valid scenes (3-5 blocks in random stacks beside the wall, goal tower across it), every
+// Property: for random valid scenes (3-5 blocks in random stacks beside the wall, goal tower across it; and cluttered
+// tables of 4-8 blocks in stacks up to 8 high, with and without the wall and shelf, moved with every grasp kind), every
 // solve reported as solved is collision-free against the world when re-checked far finer than the solver's own
 // check, with a check that shares nothing with it (no FCL: points on every link primitive and the held block,
 // tested analytically against the table, obstacles and resting blocks), and the blocks end in the goal tower
@@ -32,6 +33,7 @@ namespace {
 using namespace puma_blocks;
 
 constexpr int kScenes = 8;
+constexpr int kClutteredScenes = 16;
 constexpr double kStep = 0.002;          // m: no point moves more than this between re-checked states
 constexpr double kReach = 1.3;           // m: farther than any point of the arm or a held block from any joint axis
 constexpr double kPointSpacing = 0.003;  // m between surface points
@@ -59,6 +61,40 @@ Scenario randomScene(std::mt19937_64& rng, int index) {
     const Eigen::Vector2d& xy = spots[static_cast<std::size_t>(c)];
     const int level = heights[static_cast<std::size_t>(c)]++;
     s.blocks.push_back({names[b], Eigen::Vector3d(xy.x(), xy.y(), s.tableTop() + s.block_height * (0.5 + level))});
+  }
+  Goal goal;
+  for (const Block& b : s.blocks) goal.tower.push_back(b.name);
+  std::shuffle(goal.tower.begin(), goal.tower.end(), rng);
+  goal.at = Eigen::Vector2d(-0.25, 0.62);
+  s.goal = goal;
+  return s;
+}
+
+// A cluttered table like the ones benchmarks/clutter_scenes.py generates: 1 to 4 stacks holding 4 to 8 blocks
+// (so up to 8 high) anywhere on the blocks' side of the wall, stacks at least 8 cm apart, every other scene without
+// the wall and shelf: the scenes that need side and angled grasps and the solver's recovery.
+Scenario clutteredScene(std::mt19937_64& rng, int index) {
+  Scenario s = test::seedFiveBlockScene();
+  s.name = "cluttered-" + std::to_string(index);
+  if (index % 2 == 1) s.obstacles.clear();
+  s.blocks.clear();
+  const int stacks = std::uniform_int_distribution<int>(1, 4)(rng);
+  const int total = std::uniform_int_distribution<int>(std::max(4, stacks), 8)(rng);
+  std::vector<Eigen::Vector2d> bases;
+  while (static_cast<int>(bases.size()) < stacks) {
+    const Eigen::Vector2d xy(std::uniform_real_distribution<double>(0.06, 0.42)(rng),
+                             std::uniform_real_distribution<double>(0.54, 0.80)(rng));
+    if (std::all_of(bases.begin(), bases.end(), [&](const Eigen::Vector2d& b) { return (b - xy).norm() >= 0.08; }))
+      bases.push_back(xy);
+  }
+  std::vector<int> heights(static_cast<std::size_t>(stacks), 0);
+  for (int b = 0; b < total; ++b) {
+    // Every stack has a block; the rest go to random stacks.
+    const int c = b < stacks ? b : std::uniform_int_distribution<int>(0, stacks - 1)(rng);
+    const int level = heights[static_cast<std::size_t>(c)]++;
+    const Eigen::Vector2d& xy = bases[static_cast<std::size_t>(c)];
+    s.blocks.push_back({"b" + std::to_string(b + 1),
+                        Eigen::Vector3d(xy.x(), xy.y(), s.tableTop() + s.block_height * (0.5 + level))});
   }
   Goal goal;
   for (const Block& b : s.blocks) goal.tower.push_back(b.name);
@@ -164,7 +200,13 @@ double pointSpeedBound(const JointVector& qd) {
   return speed;
 }
 
-TEST(PropertySlow, EverySolvedTrajectoryIsCollisionFreeAndBuildsTheTower) {
+struct SceneCounts {
+  int valid = 0, solved = 0;
+  int tilted_moves = 0;  ///< moves of solved scenes held from the side or at an angle
+};
+
+// Solves `count` scenes of `generate` and checks every solved one as the file comment says.
+SceneCounts checkSolvedScenes(Scenario (*generate)(std::mt19937_64&, int), int count, std::uint64_t seed) {
   const auto robot = test::puma();
   const SelfCollisionMatrix& matrix = test::shippedMatrix();
   TaskOptions options;
@@ -174,12 +216,14 @@ TEST(PropertySlow, EverySolvedTrajectoryIsCollisionFreeAndBuildsTheTower) {
   options.limits = loadKinematicLimits(defaultLimitsPath());
   // The fastest a point can speed up (m/s^2) under the acceleration limits the trajectory is timed with.
   const double accel_bound = pointSpeedBound(options.limits.accelerationLimits());
-  std::mt19937_64 rng(20240613);
-  int valid = 0, solved = 0;
+  std::mt19937_64 rng(seed);
+  SceneCounts stats;
+  int& valid = stats.valid;
+  int& solved = stats.solved;
   std::uint64_t instants = 0, points_tested = 0;
   double deepest_seen = 0.0;
-  for (int i = 0; i < kScenes; ++i) {
-    const Scenario s = randomScene(rng, i);
+  for (int i = 0; i < count; ++i) {
+    const Scenario s = generate(rng, i);
     try {
       validateScenario(s);
     } catch (const InputError& e) {
@@ -189,12 +233,16 @@ TEST(PropertySlow, EverySolvedTrajectoryIsCollisionFreeAndBuildsTheTower) {
     options.plan.seed = static_cast<std::uint64_t>(i + 1);
     const auto t_solve = std::chrono::steady_clock::now();
     const TaskResult r = solveTask(robot, s, matrix, options);
-    std::printf("%s: %zu blocks, %s in %.1f s%s%s\n", s.name.c_str(), s.blocks.size(), r.solved ? "solved" : "not solved",
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count(),
-                r.solved ? "" : ": ", r.failure.c_str());
+    int tilted = 0;  // moves held from the side or at an angle
+    for (const MoveRecord& m : r.moves) tilted += m.grasp != "top-down";
+    std::printf("%s: %zu blocks, %s in %.1f s, %d of %zu moves not top-down%s%s\n", s.name.c_str(), s.blocks.size(),
+                r.solved ? "solved" : "not solved",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count(), tilted,
+                r.moves.size(), r.solved ? "" : ": ", r.failure.c_str());
     std::fflush(stdout);
     if (!r.solved) continue;
     ++solved;
+    stats.tilted_moves += tilted;
     SCOPED_TRACE(s.name);
 
     // The robot's parts in the order robotSolids gives them (links, then the held block), sampled once.
@@ -250,14 +298,27 @@ TEST(PropertySlow, EverySolvedTrajectoryIsCollisionFreeAndBuildsTheTower) {
       EXPECT_LT((end.block_positions[static_cast<std::size_t>(b)] - want).norm(), 1e-6) << s.goal->tower[k];
     }
   }
+  ::testing::Test::RecordProperty("valid_scenes", valid);
+  ::testing::Test::RecordProperty("solved_scenes", solved);
+  ::testing::Test::RecordProperty("instants_checked", std::to_string(instants));
+  ::testing::Test::RecordProperty("points_tested", std::to_string(points_tested));
+  ::testing::Test::RecordProperty("deepest_penetration_um", static_cast<int>(std::lround(deepest_seen * 1e6)));
+  return stats;
+}
+
+TEST(PropertySlow, EverySolvedTrajectoryIsCollisionFreeAndBuildsTheTower) {
+  const auto [valid, solved, tilted] = checkSolvedScenes(randomScene, kScenes, 20240613);
   // The property must not hold vacuously.
   EXPECT_GE(valid, kScenes / 2);
   EXPECT_GE(solved, valid / 2) << valid << " valid scenes, " << solved << " solved";
-  RecordProperty("valid_scenes", valid);
-  RecordProperty("solved_scenes", solved);
-  RecordProperty("instants_checked", std::to_string(instants));
-  RecordProperty("points_tested", std::to_string(points_tested));
-  RecordProperty("deepest_penetration_um", static_cast<int>(std::lround(deepest_seen * 1e6)));
+}
+
+TEST(PropertySlow, EverySolvedClutteredSceneIsCollisionFreeAndBuildsTheTower) {
+  const auto [valid, solved, tilted] = checkSolvedScenes(clutteredScene, kClutteredScenes, 20261221);
+  EXPECT_GE(valid, kClutteredScenes / 2);
+  EXPECT_GT(tilted, 0) << "no move held from the side or at an angle: the property says nothing of them";
+  // The cluttered scenes of the benchmark are all solved (72 of 72, 200 of 200); a few here may not be.
+  EXPECT_GE(solved, valid - 1) << valid << " valid scenes, " << solved << " solved";
 }
 
 }  // namespace
