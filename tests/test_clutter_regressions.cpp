@@ -75,7 +75,7 @@ const RegressionScene kScenes[] = {
              stack("s4b", "0.2841 0.6223", 3)}),
      "s3b1, s3b2, s1b1, s4b1, s2b2, s2b1, s4b3, s4b2", "s1b1", "side", 0},
     // A block 2 cm from the wall: a top-down wrist (link 5, 9 cm across) or forearm meets the wall, a level one the
-    // table; at 45 degrees the wrist stands 16 cm back from the wall.
+    // table; at 45 degrees the wrist centre stands 12 cm farther from the wall.
     {"block-two-centimetres-from-the-wall", true,
      joined({stack("s1b", "0.0606 0.6804", 1), stack("s2b", "0.3431 0.6261", 1), stack("s3b", "0.2759 0.7492", 2),
              stack("s4b", "0.1251 0.5638", 2)}),

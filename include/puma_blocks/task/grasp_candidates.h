@@ -9,9 +9,10 @@
 //   table block of the seed's scene collided, most of them link 5 with the table). Side grasps reach blocks that a
 //   top-down approach cannot: under the shelf, or on top of a tall stack;
 // - angled: between the two, the tool's z axis 45 degrees from the vertical, pointing down at the block's centre
-//   from one side, the jaws level either side of it. The wrist then stands 16 cm back from the block and 16 cm
-//   higher: it reaches blocks beside a wall (the wrist kept off it) and at the far edge of the reach, where a
-//   top-down wrist would hit the wall or stretch past its reach, and a level one would hit the table.
+//   from one side, the jaws level either side of it. The wrist centre (17.5 cm behind the tool point) then stands
+//   12 cm back from the block and 12 cm higher: it reaches blocks beside a wall (the wrist kept off it) and at the
+//   far edge of the reach, where a top-down wrist would hit the wall or stretch past its reach, and a level one
+//   would hit the table.
 // Side and angled grasps are one family, the tool turned about the line its jaws close along (its y axis, kept
 // level): they come in along the tool's z axis, lift or set down vertically at the block, and back out along it.
 // Several yaws (or directions) and every IK branch are tried.
@@ -45,7 +46,7 @@ double graspTilt(GraspKind kind);
 inline constexpr double kSideGraspRise = 0.025;
 
 /// \brief m: how far above the block's centre the tool point of a grasp of this kind is (kSideGraspRise for side
-/// grasps, 0 for the others: an angled wrist is 12 cm above the table's reach).
+/// grasps, 0 for the others: the lowest point of an angled wrist, link 5, is 8 cm above the block's centre).
 double graspRise(GraspKind kind);
 
 /// \brief What the grasp is for: a pick takes the block off what it stands on, a place sets it down.
