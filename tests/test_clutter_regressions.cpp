@@ -1,5 +1,5 @@
 // Regression scenes, one a failure kind seen on cluttered tables (benchmarks/clutter_scenes.py, seed 1: scenes 3, 7,
-// 31 and 41 of 72, scene 108 of 200). Each once failed with top-down grasps and the fewest moves alone; each is now
+// 31 and 41 of 72, scenes 106 and 108 of 200). Each once failed with top-down grasps and the fewest moves alone; each is now
 // built, correctly, in the moves the test names, with the grasp kind that made it possible. With top-down grasps
 // only, the same scene still fails where it did, naming the block: the grasps, not a change of scene, solve it.
 
@@ -27,6 +27,8 @@ struct RegressionScene {
   std::string block;                // the block that failed with top-down grasps only
   std::string kind;                 // the grasp it is now moved with ("" when it is not the point)
   int extra_moves;                  // beyond the fewest
+  std::string solved_by;            // the start of the recovery's try that solves it ("" when the first does)
+  std::string top_down_block = "";  // where top-down grasps alone fail first, if not at `block`
 };
 
 void PrintTo(const RegressionScene& s, std::ostream* os) { *os << s.name; }
@@ -68,30 +70,36 @@ const RegressionScene kScenes[] = {
     // The top of an eight-high stack at the table's far side, 34 cm under the shelf: out of reach pointing down
     // (its pre-grasp is 8 cm above it), taken at 45 degrees; the next two from the side.
     {"eight-high-under-the-shelf", true, stack("s1b", "0.2202 0.7803", 8),
-     "s1b1, s1b3, s1b5, s1b2, s1b6, s1b4, s1b8, s1b7", "s1b8", "angled", 0},
+     "s1b1, s1b3, s1b5, s1b2, s1b6, s1b4, s1b8, s1b7", "s1b8", "angled", 0, ""},
     // A lone block 8.8 cm from a three-high stack: every top-down wrist meets the stack; taken from the side.
     {"bottom-block-beside-a-three-high-neighbour", true,
      joined({stack("s1b", "0.3720 0.6257", 1), stack("s2b", "0.1400 0.7906", 2), stack("s3b", "0.3144 0.7594", 2),
              stack("s4b", "0.2841 0.6223", 3)}),
-     "s3b1, s3b2, s1b1, s4b1, s2b2, s2b1, s4b3, s4b2", "s1b1", "side", 0},
+     "s3b1, s3b2, s1b1, s4b1, s2b2, s2b1, s4b3, s4b2", "s1b1", "side", 0, ""},
     // A block 2 cm from the wall: a top-down wrist (link 5, 9 cm across) or forearm meets the wall, a level one the
     // table; at 45 degrees the wrist centre stands 12 cm farther from the wall.
     {"block-two-centimetres-from-the-wall", true,
      joined({stack("s1b", "0.0606 0.6804", 1), stack("s2b", "0.3431 0.6261", 1), stack("s3b", "0.2759 0.7492", 2),
              stack("s4b", "0.1251 0.5638", 2)}),
-     "s2b1, s3b2, s4b2, s1b1, s3b1, s4b1", "s1b1", "angled", 0},
+     "s2b1, s3b2, s4b2, s1b1, s3b1, s4b1", "s1b1", "angled", 0, ""},
     // A stack at the far corner of the reach (87 cm from the base's axis): pointing down, the straight line leaves
     // the reach or the wrist folds onto the forearm; the middle block is taken from the side (and the bottom one at
     // 45 degrees).
     {"stack-at-the-far-corner", false, joined({stack("s1b", "0.3935 0.6482", 3), stack("s2b", "0.3899 0.7798", 3)}),
-     "s2b1, s2b2, s2b3, s1b3, s1b2, s1b1", "s2b2", "side", 0},
+     "s2b1, s2b2, s2b3, s1b3, s1b2, s1b1", "s2b2", "side", 0, ""},
     // A block at the far corner 9 cm from a two-high stack: no grasp of any kind is free until the stack's top block
-    // is set aside, a move the fewest moves do not make (the tower's bottom block goes first). Solved by the
-    // recovery's table strategy, one move beyond the fewest.
-    {"solvable-only-with-an-extra-move", false,
+    // is set aside, which the fewest moves do only later (the tower's bottom block goes first). The recovery sets it
+    // aside first and plans the rest from there: still the fewest moves.
+    {"a-neighbour-set-aside-first", false,
      joined({stack("s1b", "0.3517 0.7123", 2), stack("s2b", "0.2146 0.7589", 1), stack("s3b", "0.1014 0.5973", 2),
              stack("s4b", "0.4104 0.7810", 1)}),
-     "s4b1, s3b2, s1b1, s1b2, s2b1, s3b1", "s4b1", "", 1},
+     "s4b1, s3b2, s1b1, s1b2, s2b1, s3b1", "s4b1", "", 0, "setting 's1b2' aside first"},
+    // A block at the far corner beside its neighbours, wall and shelf: no order of the fewest moves reaches it, nor
+    // does setting its neighbour aside first; the table strategy, one move more, does.
+    {"solvable-with-an-extra-move", true,
+     joined({stack("s1b", "0.3320 0.7368", 2), stack("s2b", "0.1689 0.6383", 3), stack("s3b", "0.3938 0.7930", 2),
+             stack("s4b", "0.3985 0.6460", 1)}),
+     "s4b1, s3b1, s2b1, s1b2, s3b2, s1b1, s2b3, s2b2", "s3b1", "", 1, "table strategy", "s3b2"},
 };
 
 class ClutterRegression : public ::testing::TestWithParam<RegressionScene> {};
@@ -116,12 +124,15 @@ TEST_P(ClutterRegression, IsBuiltWithTheGraspThatReachesIt) {
       }
     EXPECT_TRUE(found) << scene.block << " never moved from where it stood";
   }
-  if (scene.extra_moves > 0) {
-    // The fewest moves were tried first and failed; the report says so and what was tried instead.
+  if (!scene.solved_by.empty()) {
+    // The task as asked was tried first and failed; the report says so and what was tried instead.
     ASSERT_GE(r.attempts.size(), 2u);
     EXPECT_FALSE(r.attempts.front().solved);
     EXPECT_NE(r.attempts.front().failure.find("'" + scene.block + "'"), std::string::npos) << r.attempts.front().failure;
     EXPECT_TRUE(r.attempts.back().solved);
+    EXPECT_EQ(r.attempts.back().what.rfind(scene.solved_by, 0), 0u) << r.attempts.back().what;
+  } else {
+    EXPECT_EQ(r.attempts.size(), 1u) << r.attempts.back().what;
   }
 }
 
@@ -133,7 +144,8 @@ TEST_P(ClutterRegression, FailsWithTopDownGraspsAndTheFewestMovesAlone) {
   f.options.task_time_limit = 0.0;
   const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
   ASSERT_FALSE(r.solved);
-  EXPECT_NE(r.failure.find("top-down grasp of '" + scene.block + "'"), std::string::npos) << r.failure;
+  const std::string& block = scene.top_down_block.empty() ? scene.block : scene.top_down_block;
+  EXPECT_NE(r.failure.find("top-down grasp of '" + block + "'"), std::string::npos) << r.failure;
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ClutterRegression, ::testing::ValuesIn(kScenes),

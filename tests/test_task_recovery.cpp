@@ -93,5 +93,32 @@ TEST(TaskRecovery, ABlockNoGraspReachesFailsEveryTryWithTheFirstReason) {
   for (const TaskAttempt& a : r.attempts) EXPECT_FALSE(a.solved);
 }
 
+TEST(TaskRecovery, BlocksSetAsideFirstAreMovedFirstAndTheRestPlannedFromThere) {
+  // The seed's two stacks: white on blue on green, red on yellow. Setting white and red aside first, the
+  // strategy plans the rest from the scene they leave; the fewest moves stay those of the scene as given.
+  Fixture f = load("seed-5-two-stacks");
+  const int white = f.scenario.blockIndex("white"), red = f.scenario.blockIndex("red");
+  f.options.clear_first = {white, red};
+  f.options.task_time_limit = 0.0;
+  const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(r.solved) << r.failure;
+  test::expectTowerBuilt(f, r);
+  test::expectTrajectorySound(f, r);
+  ASSERT_GE(r.moves.size(), 2u);
+  EXPECT_EQ(r.moves[0].block, "white");
+  EXPECT_EQ(r.moves[1].block, "red");
+  EXPECT_EQ(r.moves[0].onto, "table");
+  EXPECT_EQ(r.moves[1].onto, "table");
+  for (std::size_t k = 0; k < r.moves.size(); ++k) EXPECT_EQ(r.moves[k].index, static_cast<int>(k));
+  EXPECT_EQ(r.lower_bound, 8);
+  EXPECT_LE(static_cast<int>(r.moves.size()), r.lower_bound + 2);
+
+  // A block that is not the top of its stack cannot go first: a reported failure, not a crash.
+  f.options.clear_first = {f.scenario.blockIndex("blue")};
+  const TaskResult bad = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_FALSE(bad.solved);
+  EXPECT_NE(bad.failure.find("setting 'blue' aside first"), std::string::npos) << bad.failure;
+}
+
 }  // namespace
 }  // namespace puma_blocks

@@ -113,7 +113,9 @@ class TaskRun {
   Landing landing(const Move& move, const BlocksState& state) const;
   std::vector<Eigen::Vector2d> roomySpots(const std::vector<Eigen::Vector2d>& spots, int moving,
                                           const BlocksState& state) const;
-  bool executeMoves(const Plan& plan, BlocksState state, JointVector& q);
+  bool executeMoves(const Plan& plan, BlocksState state, JointVector& q, int first = 0, int total = -1);
+  bool clearFirst(JointVector& q);
+  void useSpotsOfTask();
   MovePlan planWithMargin(const JointVector& q, const MoveSpec& spec, MoveRecord& rec);
   void record(int move_index, std::vector<PlannedMotion> motions);
   void timeAndCheck();
@@ -237,11 +239,13 @@ MovePlan TaskRun::planWithMargin(const JointVector& q, const MoveSpec& spec, Mov
   return plan;
 }
 
-bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) {
+// The plan's moves are numbered from `first` of `total` (-1: unknown, the moves that clear a neighbour first).
+bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q, int first, int total) {
   constexpr int kMaxSpotsTried = 8;
-  const int n = static_cast<int>(plan.moves.size());
-  for (int k = 0; k < n; ++k) {
-    const Move& move = plan.moves[static_cast<std::size_t>(k)];
+  const std::string of = total >= 0 ? " of " + std::to_string(total) : "";
+  for (int i = 0; i < static_cast<int>(plan.moves.size()); ++i) {
+    const Move& move = plan.moves[static_cast<std::size_t>(i)];
+    const int k = first + i;
     const std::string& name = scenario_.blocks[static_cast<std::size_t>(move.block)].name;
     MoveRecord rec;
     rec.index = k;
@@ -285,7 +289,8 @@ bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) 
     result_.moves.push_back(rec);
     if (!mp.ok) {
       result_.failed_move = k;
-      result_.failure = "move " + std::to_string(k + 1) + " of " + std::to_string(n) + " (" + name + " to " +
+      if (mp.no_grasp) result_.blocked_block = move.block;
+      result_.failure = "move " + std::to_string(k + 1) + of + " (" + name + " to " +
                         landing.onto + "): " + mp.failure;
       if (options_.progress) options_.progress(result_.failure);
       // Keep what was planned before the failure: the failed move's motions are recorded but not executed.
@@ -300,7 +305,7 @@ bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) 
     if (options_.progress) {
       std::ostringstream line;
       line.precision(1);
-      line << std::fixed << "move " << k + 1 << " of " << n << ": " << name << " " << formatPoint(rec.from) << " -> "
+      line << std::fixed << "move " << k + 1 << of << ": " << name << " " << formatPoint(rec.from) << " -> "
            << landing.onto << " " << formatPoint(rec.to) << "  planned in " << rec.planning_time_s * 1e3 << " ms";
       options_.progress(line.str());
     }
@@ -309,6 +314,36 @@ bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q) 
 }
 
 
+// The table spots of task_'s stacks, by spot id: where a Table move to a known spot lands.
+void TaskRun::useSpotsOfTask() {
+  spot_xy_.clear();
+  for (std::size_t id = 0; id < task_.problem.spot_stack.size(); ++id)
+    spot_xy_[static_cast<int>(id)] = task_.stacks[task_.problem.spot_stack[id]].base;
+}
+
+// TaskOptions::clear_first: each block to a new table spot, planned and executed like any move.
+bool TaskRun::clearFirst(JointVector& q) {
+  BlocksState state = task_.problem.initial;
+  Plan clearing;
+  for (int b : options_.clear_first) {
+    const std::optional<Location> at = state.find(b);
+    const std::optional<int> spot = state.freeSpot();
+    if (!at || at->stack == kDestinationStack || !state.isClear(b) || !spot) {
+      result_.failure = "setting '" + scenario_.blocks[static_cast<std::size_t>(b)].name +
+                        "' aside first: it is not the top of a stack on the table, or no spot is free";
+      return false;
+    }
+    Move m;
+    m.block = b;
+    m.from = *at;
+    m.to.kind = Target::Kind::Table;
+    m.to.stack = *spot;
+    applyMove(state, m);
+    clearing.moves.push_back(m);
+  }
+  return executeMoves(clearing, task_.problem.initial, q);
+}
+
 TaskResult TaskRun::run() {
   const Clock::time_point t0 = Clock::now();
   if (!scenario_.goal) throw InputError(scenario_.file, "goal", "is missing: solve needs a goal tower");
@@ -316,20 +351,34 @@ TaskResult TaskRun::run() {
 
   const Clock::time_point ts = Clock::now();
   task_ = abstractTask(scenario_, world_);
-  const Plan plan = planMoves(task_.problem, options_.strategy);
+  Plan plan = planMoves(task_.problem, options_.strategy);
   result_.timing.strategy_s = secondsSince(ts);
-  result_.lower_bound = plan.lower_bound;
+  result_.lower_bound = plan.lower_bound;  // of the scene as given, whatever is set aside first
   result_.strategy = options_.strategy;
   result_.roomy_spots = options_.roomy_spots;
   result_.strategy_rule = plan.rule;
-  for (std::size_t id = 0; id < task_.problem.spot_stack.size(); ++id)
-    spot_xy_[static_cast<int>(id)] = task_.stacks[task_.problem.spot_stack[id]].base;
+  useSpotsOfTask();
 
   bool ok = plan.solved;
-  if (!ok) {
+  int first = 0;
+  if (ok && !options_.clear_first.empty()) {
+    ok = clearFirst(q);
+    if (ok) {
+      // The strategy plans the rest from the scene the clearing moves left.
+      first = static_cast<int>(options_.clear_first.size());
+      const Clock::time_point tr = Clock::now();
+      task_ = abstractTask(scenario_, world_);
+      plan = planMoves(task_.problem, options_.strategy);
+      result_.timing.strategy_s += secondsSince(tr);
+      result_.strategy_rule = plan.rule;
+      useSpotsOfTask();
+      ok = plan.solved;
+    }
+  }
+  if (!ok && result_.failure.empty()) {
     result_.failure = "strategy '" + options_.strategy + "' found no plan: " + plan.reason;
-  } else {
-    ok = executeMoves(plan, task_.problem.initial, q);
+  } else if (ok) {
+    ok = executeMoves(plan, task_.problem.initial, q, first, first + static_cast<int>(plan.moves.size()));
   }
   if (ok && options_.return_home) {
     bool home_ok = false;
@@ -581,10 +630,49 @@ TaskAttempt attemptOf(const std::string& what, const TaskOptions& o, const TaskR
   return a;
 }
 
-// The alternatives the recovery tries after the task as asked, in order.
-std::vector<std::pair<std::string, TaskOptions>> alternatives(const TaskOptions& asked) {
+// m: how near (centre to centre) a neighbour's block stands to a block no grasp reached for the recovery to set it
+// aside first: the wrist, 9 cm across, reaches 4.5 cm beyond the tool point's line, a block 3 cm beyond its axis.
+constexpr double kClearingRadius = 0.15;
+
+// Where no grasp of a block was free where it stood (the failed move's pick): the blocks of the other stacks within
+// kClearingRadius that stand above its level (what a wrist coming down to it meets), in the scene as given, tops
+// first. Empty when there are none, or more than two (the fewest moves plus two is as far as the recovery goes).
+std::vector<int> neighboursToClear(const Scenario& scenario, const TaskResult& first) {
+  std::vector<int> out;
+  if (first.blocked_block < 0 || first.failed_move < 0) return out;
+  const Eigen::Vector3d from = first.moves[static_cast<std::size_t>(first.failed_move)].from;
+  for (std::size_t b = 0; b < scenario.blocks.size(); ++b) {
+    const Eigen::Vector3d& p = scenario.blocks[b].position;
+    const double apart = (p.head<2>() - from.head<2>()).norm();
+    const bool in_tower = (p.head<2>() - scenario.goal->at).norm() < scenario.block_radius;
+    if (static_cast<int>(b) != first.blocked_block && apart > scenario.block_radius && apart < kClearingRadius &&
+        p.z() > from.z() + 1e-6 && !in_tower)
+      out.push_back(static_cast<int>(b));
+  }
+  std::stable_sort(out.begin(), out.end(), [&](int a, int b) {
+    return scenario.blocks[static_cast<std::size_t>(a)].position.z() > scenario.blocks[static_cast<std::size_t>(b)].position.z();
+  });
+  if (out.size() > 2) out.clear();
+  return out;
+}
+
+// The alternatives the recovery tries after the task as asked (`first`), in order.
+std::vector<std::pair<std::string, TaskOptions>> alternatives(const TaskOptions& asked, const Scenario& scenario,
+                                                              const TaskResult& first) {
   std::vector<std::pair<std::string, TaskOptions>> out;
   TaskOptions o = asked;
+  if (asked.clear_first.empty()) {
+    o.clear_first = neighboursToClear(scenario, first);
+    if (!o.clear_first.empty()) {
+      std::string what = "setting ";
+      for (std::size_t i = 0; i < o.clear_first.size(); ++i)
+        what += (i ? " and '" : "'") + scenario.blocks[static_cast<std::size_t>(o.clear_first[i])].name + "'";
+      out.emplace_back(what + " aside first (clearing '" +
+                           scenario.blocks[static_cast<std::size_t>(first.blocked_block)].name + "')",
+                       o);
+    }
+    o = asked;
+  }
   if (asked.roomy_spots <= 0.0) {
     o.roomy_spots = kRoomySpot;
     out.emplace_back("roomy spots", o);
@@ -611,7 +699,7 @@ TaskResult solveTask(std::shared_ptr<const RobotModel> robot, const Scenario& sc
   // Only a move that geometry refused is worth another try: not a strategy without a plan, nor an interruption.
   const bool retry = !first.solved && first.failed_move >= 0 && options.task_time_limit > 0.0 && !cancelRequested();
   if (!retry) return first;
-  for (const auto& [what, alternative] : alternatives(options)) {
+  for (const auto& [what, alternative] : alternatives(options, scenario, first)) {
     if (secondsSince(t0) >= options.task_time_limit || cancelRequested()) break;
     const Clock::time_point ta = Clock::now();
     TaskResult r = TaskRun(robot, scenario, self_collision, alternative).run();

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "puma_blocks/planning/motion_planner.h"
 #include "puma_blocks/trajectory/kinematic_limits.h"
@@ -69,10 +70,15 @@ struct TaskOptions {
   /// nearest the block). Kept roomy, the blocks left to pick keep their grasps free of what was set down beside
   /// them; by default the shortest motions win, and the solver's recovery turns this on (task_time_limit).
   double roomy_spots = 0.0;
+  /// Blocks (indices into Scenario::blocks) set aside on table spots, in this order, before the strategy plans the
+  /// rest from the scene that leaves: the recovery's way to clear the neighbours that block every grasp of a block.
+  /// Each must be the top of its stack when its turn comes.
+  std::vector<int> clear_first;
   /// s: when a move fails for want of a grasp, a placement or a path, the solver tries the task again with
-  /// alternatives (set-aside spots kept kRoomySpot from the blocks still to pick; the table strategy, which sets
-  /// every block aside on the table; both), each started only within this much time from the start of the solve
-  /// and kept if it solves. 0: no recovery.
+  /// alternatives (where no grasp of a block was free, the neighbours' blocks above its level set aside first; set-aside
+  /// spots kept kRoomySpot from the blocks still to pick; the table strategy, which sets every block aside on the
+  /// table; both), each started only within this much time from the start of the solve and kept if it solves.
+  /// 0: no recovery.
   double task_time_limit = 10.0;
   /// Called with one line of progress per move (may be empty).
   std::function<void(const std::string&)> progress;

@@ -58,7 +58,8 @@ struct TaskTiming {
 
 /// \brief One try of the task by the solver's recovery (TaskOptions::task_time_limit): what it changed, and how it went.
 struct TaskAttempt {
-  std::string what;     ///< "as asked", "roomy spots", "table strategy", "table strategy, roomy spots"
+  /// "as asked", "clearing 'X' first", "roomy spots", "table strategy", "table strategy, roomy spots"
+  std::string what;
   std::string strategy;      ///< the strategy it ran (TaskOptions::strategy)
   double roomy_spots = 0.0;  ///< m (TaskOptions::roomy_spots)
   bool solved = false;       ///< whether it built the tower
@@ -72,6 +73,7 @@ struct TaskResult {
   bool solved = false;
   std::string failure;       ///< why it failed (empty when solved)
   int failed_move = -1;      ///< index of the move that failed, -1 if none or before any move
+  int blocked_block = -1;    ///< the failed move's block when no grasp of it was free where it stood, else -1
   int lower_bound = 0;       ///< fewest moves possible (from the blocks world)
   std::string strategy;      ///< the strategy whose moves these are (the recovery may have changed it)
   double roomy_spots = 0.0;  ///< m: TaskOptions::roomy_spots these moves were planned with
