@@ -19,6 +19,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -38,6 +39,16 @@ constexpr double kStep = 0.002;          // m: no point moves more than this bet
 constexpr double kReach = 1.3;           // m: farther than any point of the arm or a held block from any joint axis
 constexpr double kPointSpacing = 0.003;  // m between surface points
 constexpr double kTolerance = 0.002;     // m of penetration allowed (resting contacts, grasp contacts)
+
+// The scene with a goal of every block in one tower at the seed's destination, in a random order.
+Scenario withShuffledTower(Scenario s, std::mt19937_64& rng) {
+  Goal goal;
+  for (const Block& b : s.blocks) goal.tower.push_back(b.name);
+  std::shuffle(goal.tower.begin(), goal.tower.end(), rng);
+  goal.at = Eigen::Vector2d(-0.25, 0.62);
+  s.goal = goal;
+  return s;
+}
 
 // A scene like the seed's (table, wall, shelf), with 3-5 blocks in 1-3 random stacks on the x > 0 side.
 Scenario randomScene(std::mt19937_64& rng, int index) {
@@ -62,12 +73,7 @@ Scenario randomScene(std::mt19937_64& rng, int index) {
     const int level = heights[static_cast<std::size_t>(c)]++;
     s.blocks.push_back({names[b], Eigen::Vector3d(xy.x(), xy.y(), s.tableTop() + s.block_height * (0.5 + level))});
   }
-  Goal goal;
-  for (const Block& b : s.blocks) goal.tower.push_back(b.name);
-  std::shuffle(goal.tower.begin(), goal.tower.end(), rng);
-  goal.at = Eigen::Vector2d(-0.25, 0.62);
-  s.goal = goal;
-  return s;
+  return withShuffledTower(std::move(s), rng);
 }
 
 // A cluttered table like the ones benchmarks/clutter_scenes.py generates: 1 to 4 stacks holding 4 to 8 blocks
@@ -96,12 +102,7 @@ Scenario clutteredScene(std::mt19937_64& rng, int index) {
     s.blocks.push_back({"b" + std::to_string(b + 1),
                         Eigen::Vector3d(xy.x(), xy.y(), s.tableTop() + s.block_height * (0.5 + level))});
   }
-  Goal goal;
-  for (const Block& b : s.blocks) goal.tower.push_back(b.name);
-  std::shuffle(goal.tower.begin(), goal.tower.end(), rng);
-  goal.at = Eigen::Vector2d(-0.25, 0.62);
-  s.goal = goal;
-  return s;
+  return withShuffledTower(std::move(s), rng);
 }
 
 // The world at time t, replayed from the events: which block is held (and how) and where the others rest.
