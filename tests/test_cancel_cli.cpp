@@ -51,7 +51,7 @@ TEST(CancelCli, SigintStopsSolveAndWritesNothing) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl(PUMA_BLOCKS_CLI, PUMA_BLOCKS_CLI, "solve", scenario.c_str(), "--planner", "rrtstar", "--time-limit", "30",
+    execl(PUMA_BLOCKS_CLI, PUMA_BLOCKS_CLI, "solve", scenario.c_str(), "--planner", "rrtstar", "--planner-only", "--time-limit", "30",
           "--out", out.c_str(), "--html", html.c_str(), "--quiet", static_cast<char*>(nullptr));
     _exit(127);
   }

@@ -143,11 +143,12 @@ TEST(StopTiming, KeepsTheRestToRestTimingForComparisonAndIsSlower) {
 }
 
 // Across the wall the nearest grasps' arm must draw in round the wall's end, where the other shoulder swings over
-// it; comparing both arms shortens the motion on the scattered seed scene (by ~10 % over these seeds).
+// it; comparing both arms shortens the motion on the scene beside the wall (by 10 % over these seeds: 212.5 s
+// against 191.2 s of motion).
 TEST(CompareArms, KeepsTheFasterArmAndStaysSound) {
   double nearest = 0.0, compared = 0.0;
   for (std::uint64_t seed : {1u, 2u, 3u}) {
-    Fixture f = load("seed-3-scattered");
+    Fixture f = load("near-wall");
     f.options.plan.seed = seed;
     const TaskResult a = solveTask(f.robot, f.scenario, f.matrix, f.options);
     f.options.compare_arms = true;

@@ -24,8 +24,11 @@ double transferPadding(const TaskContext& c) { return c.margin + 0.5 * c.options
 /// wall, which full shortcuts cannot.
 constexpr int kTransferPartialShortcuts = 20;
 
-/// Via-point candidates per spread for a transfer whose straight motion is blocked (see PlanOptions).
-constexpr int kTransferViaPoints = 120;
+/// Via-point candidates per spread for a transfer whose straight motion is blocked (see PlanOptions). More of them
+/// find a detour at a smaller spread, hence shorter, and more often spare the planner, whose paths round the wall
+/// run longest: seed-5 over seeds 1 to 10 took 71.0 s of motion on average with 120, 67.5 s with 360 (67.3 s with
+/// 480), in about the same solve time (benchmarks/README.md, "Via-point candidates").
+constexpr int kTransferViaPoints = 360;
 
 /// Largest deviation (rad) of the corners between the chords of a tool line within TaskOptions::straight_height
 /// of the grasp: any point of the arm then leaves the chords by less than 0.25 mm (the arm's joint reach is
