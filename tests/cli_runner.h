@@ -30,9 +30,12 @@ inline std::string readFile(const std::string& path) {
   return s.str();
 }
 
-/// Runs `puma-blocks ARGS` from the source tree (so relative scenario paths resolve).
+/// Runs `puma-blocks ARGS` from the source tree (so relative scenario paths resolve): stdout through a pipe, stderr
+/// through a temporary file, one per process and call (ctest runs a file's test cases as parallel processes).
 inline CliRun runCli(const std::string& args, const std::string& tag = "cli") {
-  const std::string err_path = std::string(::testing::TempDir()) + "/puma_blocks_" + tag + "_stderr.txt";
+  static int calls = 0;
+  const std::string err_path = std::string(::testing::TempDir()) + "/puma_blocks_" + tag + "_" +
+                               std::to_string(::getpid()) + "_" + std::to_string(++calls) + "_stderr.txt";
   const std::string command = std::string("cd '") + PUMA_BLOCKS_SOURCE_DIR + "' && '" + PUMA_BLOCKS_CLI + "' " + args +
                               " 2>'" + err_path + "'";
   CliRun r;
@@ -44,6 +47,7 @@ inline CliRun runCli(const std::string& args, const std::string& tag = "cli") {
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.err = readFile(err_path);
+  std::remove(err_path.c_str());
   return r;
 }
 

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.h"
 #include "puma_blocks/model/forward_kinematics.h"
 #include "puma_blocks/model/inverse_kinematics.h"
 
@@ -23,33 +24,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
+using testing_support::CliRun;
 
-// Runs `puma-blocks ARGS`, capturing stdout through a pipe and stderr through a temporary file.
-CliRun run(const std::string& args) {
-  // One file per process and call: ctest runs the test cases of this file in parallel processes.
-  static int calls = 0;
-  const std::string err_path = std::string(::testing::TempDir()) + "/puma_blocks_cli_kinematics_" +
-                               std::to_string(getpid()) + "_" + std::to_string(++calls) + ".stderr";
-  const std::string command = std::string("'") + PUMA_BLOCKS_CLI + "' " + args + " 2>'" + err_path + "'";
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  std::ostringstream text;
-  text << err.rdbuf();
-  r.err = text.str();
-  std::remove(err_path.c_str());
-  return r;
-}
+// `puma-blocks ARGS` (testing_support::runCli).
+CliRun run(const std::string& args) { return testing_support::runCli(args, "cli_kinematics"); }
 
 std::string numbers(const double* v, std::size_t n, double scale = 1.0) {
   std::ostringstream s;

@@ -12,37 +12,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.h"
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/common/data_paths.h"
 
 namespace puma_blocks {
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
+using testing_support::CliRun;
 
-// `puma-blocks ARGS`: stdout through a pipe, stderr through a temporary file.
-CliRun cli(const std::string& args) {
-  // ctest runs the test cases as parallel processes: one stderr file per process.
-  const std::string err_path =
-      ::testing::TempDir() + "puma_blocks_collision_cli_stderr_" + std::to_string(::getpid()) + ".txt";
-  const std::string command = std::string("'") + PUMA_BLOCKS_CLI + "' " + args + " 2>'" + err_path + "'";
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.out.append(buffer, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  std::ostringstream text;
-  text << err.rdbuf();
-  r.err = text.str();
-  std::remove(err_path.c_str());
-  return r;
-}
+// `puma-blocks ARGS` (testing_support::runCli).
+CliRun cli(const std::string& args) { return testing_support::runCli(args, "collision_cli"); }
 
 const std::string kScene = "'" + dataPath("scenarios/seed-5-two-stacks.yaml") + "'";
 

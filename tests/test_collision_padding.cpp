@@ -19,13 +19,8 @@ using test::degrees;
 using test::puma;
 using test::shippedMatrix;
 
-using PairSet = std::set<std::pair<std::string, std::string>>;
-
-PairSet pairsOf(const CollisionReport& r) {
-  PairSet s;
-  for (const CollisionPair& p : r.pairs) s.insert({p.first, p.second});
-  return s;
-}
+using test::PairSet;
+using test::pairsOf;
 
 CollisionChecker padded(double padding, const WorldState* world = nullptr) {
   const Scenario s = test::seedFiveBlockScene();

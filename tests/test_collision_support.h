@@ -6,6 +6,9 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <set>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -13,6 +16,7 @@
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/model/forward_kinematics.h"
 #include "puma_blocks/model/robot_model.h"
+#include "random_configuration.h"
 #include "seed_scene.h"
 
 namespace puma_blocks::test {
@@ -38,16 +42,18 @@ inline CollisionChecker seedSceneChecker(double padding, bool holding) {
   return CollisionChecker(puma(), s, w, shippedMatrix(), options);
 }
 
+/// A report's colliding pairs, as a set (order-free comparison).
+using PairSet = std::set<std::pair<std::string, std::string>>;
+
+inline PairSet pairsOf(const CollisionReport& r) {
+  PairSet s;
+  for (const CollisionPair& p : r.pairs) s.insert({p.first, p.second});
+  return s;
+}
+
 inline JointVector degrees(double a, double b, double c, double d, double e, double f) {
   const double k = M_PI / 180.0;
   return {a * k, b * k, c * k, d * k, e * k, f * k};
-}
-
-inline JointVector randomConfiguration(const RobotModel& robot, std::mt19937_64& rng) {
-  JointVector q{};
-  for (std::size_t j = 0; j < kDof; ++j)
-    q[j] = std::uniform_real_distribution<double>(robot.joints()[j].lower, robot.joints()[j].upper)(rng);
-  return q;
 }
 
 /// A primitive placed in the world, for the analytic checks.

@@ -8,6 +8,7 @@
 
 #include "puma_blocks/model/forward_kinematics.h"
 #include "puma_blocks/model/robot_model.h"
+#include "random_configuration.h"
 
 namespace puma_blocks {
 namespace {
@@ -53,13 +54,7 @@ class ForwardKinematics : public ::testing::Test {
  protected:
   const RobotModel model = RobotModel::fromUrdfFile(defaultUrdfPath());
 
-  // Uniform inside the joint limits.
-  JointVector randomInLimits(std::mt19937_64& rng) const {
-    JointVector q{};
-    for (std::size_t j = 0; j < kDof; ++j)
-      q[j] = std::uniform_real_distribution<double>(model.joints()[j].lower, model.joints()[j].upper)(rng);
-    return q;
-  }
+  JointVector randomInLimits(std::mt19937_64& rng) const { return test::randomConfiguration(model, rng); }
 };
 
 TEST_F(ForwardKinematics, LinkTreeFlangeAndToolMatchTheDhReference) {

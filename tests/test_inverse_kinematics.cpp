@@ -17,6 +17,8 @@
 #include "puma_blocks/model/forward_kinematics.h"
 #include "puma_blocks/model/inverse_kinematics.h"
 #include "puma_blocks/model/robot_model.h"
+#include "random_configuration.h"
+#include "urdf_text.h"
 
 // Every heap allocation of this test program is counted, so a test can check that a call makes none.
 namespace {
@@ -64,18 +66,9 @@ bool contains(const IkSolutions& solutions, const JointVector& q, double toleran
                      [&](const IkSolution& s) { return distanceMod2Pi(s.q, q) < tolerance; });
 }
 
-std::string shippedText() {
-  std::ifstream in(defaultUrdfPath());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::replaceOnce;
 
-std::string replaceOnce(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return at == std::string::npos ? text : text.replace(at, from.size(), to);
-}
+std::string shippedText() { return test::shippedUrdfText(); }
 
 class InverseKinematics : public ::testing::Test {
  protected:
@@ -83,10 +76,7 @@ class InverseKinematics : public ::testing::Test {
   const RobotModel model = RobotModel::fromUrdfFile(defaultUrdfPath());
 
   JointVector randomInLimits(std::mt19937_64& rng, const RobotModel& m) const {
-    JointVector q{};
-    for (std::size_t j = 0; j < kDof; ++j)
-      q[j] = std::uniform_real_distribution<double>(m.joints()[j].lower, m.joints()[j].upper)(rng);
-    return q;
+    return test::randomConfiguration(m, rng);
   }
   JointVector randomInLimits(std::mt19937_64& rng) const { return randomInLimits(rng, model); }
 

@@ -14,6 +14,7 @@
 #include "kdl_chain.h"
 #include "puma_blocks/model/forward_kinematics.h"
 #include "puma_blocks/model/inverse_kinematics.h"
+#include "random_configuration.h"
 
 namespace puma_blocks {
 namespace {
@@ -37,12 +38,7 @@ class KdlKinematics : public ::testing::Test {
   double worst_ = 0.0;
   const RobotModel model = RobotModel::fromUrdfFile(defaultUrdfPath());
 
-  JointVector randomInLimits(std::mt19937_64& rng) const {
-    JointVector q{};
-    for (std::size_t j = 0; j < kDof; ++j)
-      q[j] = std::uniform_real_distribution<double>(model.joints()[j].lower, model.joints()[j].upper)(rng);
-    return q;
-  }
+  JointVector randomInLimits(std::mt19937_64& rng) const { return test::randomConfiguration(model, rng); }
 };
 
 TEST_F(KdlKinematics, ChainHasTheModelsJointsInOrder) {

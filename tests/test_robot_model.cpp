@@ -11,6 +11,7 @@
 
 #include "puma_blocks/common/input_error.h"
 #include "puma_blocks/model/robot_model.h"
+#include "urdf_text.h"
 
 namespace puma_blocks {
 namespace {
@@ -26,21 +27,9 @@ constexpr EngineeringRow kTable[6] = {
     {0.0, 0.0, kPi / 2, -160, 160},     {0.0, 0.4318, 0.0, -45, 225},      {0.15005, 0.0203, -kPi / 2, -225, 45},
     {0.4318, 0.0, kPi / 2, -110, 170},  {0.0, 0.0, -kPi / 2, -100, 100},  {0.0, 0.0, 0.0, -266, 266}};
 
-std::string shippedText() {
-  std::ifstream in(defaultUrdfPath());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::replaceOnce;
 
-// Replaces the one occurrence of `from` (the test fails if it is missing or not unique).
-std::string replaceOnce(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "edit target not found: " << from;
-  if (at == std::string::npos) return text;
-  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << "edit target not unique: " << from;
-  return text.replace(at, from.size(), to);
-}
+std::string shippedText() { return test::shippedUrdfText(); }
 
 // The text of the element that starts with `opening` (e.g. `<joint name="j3"`) up to its closing tag.
 std::string element(const std::string& text, const std::string& opening, const std::string& closing) {
