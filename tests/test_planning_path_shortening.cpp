@@ -10,6 +10,8 @@
 
 #include "planning_queries.h"
 #include "puma_blocks/planning/motion_planner.h"
+#include "puma_blocks/planning/planning_setup.h"
+#include "puma_blocks/planning/via_point_search.h"
 #include "test_collision_support.h"
 
 namespace puma_blocks {
@@ -83,6 +85,36 @@ TEST(PathShortening, TheSameSeedGivesTheSamePath) {
   ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
   for (std::size_t i = 0; i < a.waypoints.size(); ++i)
     for (std::size_t j = 0; j < kDof; ++j) EXPECT_EQ(a.waypoints[i][j], b.waypoints[i][j]);
+}
+
+// The sphere screening of via-point candidates rejects only what their exact motion checks would, so it finds the
+// same path as the search without it: over ten seeds, on the scene itself and padded by 2.5 and 5 mm.
+TEST(PathShortening, ScreeningViaPointsWithTheSpheresFindsTheSamePath) {
+  int found = 0;
+  for (double padding : {0.0, 0.0025, 0.005}) {
+    const auto checker = seedScene(padding);
+    PlanOptions o;
+    o.checker = StateChecker::Spheres;
+    const JointVector from = testing_support::aboveBlocks(), to = testing_support::aboveDestination();
+    const PlanningSetup setup = makePlanningSetup(checker, from, to, o, SetupDescription::Brief);
+    ASSERT_NE(setup.motion->spheres(), nullptr);
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      ViaPointOptions plain;
+      plain.samples_per_spread = 360;
+      plain.seed = seed;
+      ViaPointOptions screened = plain;
+      screened.screen = setup.motion.get();
+      const auto a = viaPointPath(*setup.simple->getSpaceInformation(), from, to, plain);
+      const auto b = viaPointPath(*setup.simple->getSpaceInformation(), from, to, screened);
+      ASSERT_EQ(a.has_value(), b.has_value()) << "seed " << seed;
+      if (!a) continue;
+      ++found;
+      ASSERT_EQ(a->size(), b->size()) << "seed " << seed;
+      for (std::size_t i = 0; i < a->size(); ++i)
+        for (std::size_t j = 0; j < kDof; ++j) EXPECT_EQ((*a)[i][j], (*b)[i][j]) << "seed " << seed;
+    }
+  }
+  EXPECT_GE(found, 25) << "too few seeds found a via-point path to compare";
 }
 
 TEST(PathShortening, MoreAttemptsNeverGiveALongerPath) {

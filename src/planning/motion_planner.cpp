@@ -129,6 +129,7 @@ PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, cons
     via.samples_per_spread = options.via_points;
     via.seed = deriveSeed(options.seed, 4);
     via.time_limit = options.time_limit;
+    via.screen = setup.motion.get();
     const Clock::time_point t0 = Clock::now();
     std::optional<std::vector<JointVector>> path = viaPointPath(*setup.simple->getSpaceInformation(), from, to, via);
     result.planning_time += secondsSince(t0);

@@ -67,6 +67,8 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   /// States checked by the sphere model in batches (raked checking only), and those of them FCL was asked about.
   std::uint64_t rakedStates() const { return raked_.load(std::memory_order_relaxed); }
   std::uint64_t rakedExactChecks() const { return raked_exact_.load(std::memory_order_relaxed); }
+  /// The sphere model motions are raked with; null without one.
+  const SphereChecker* spheres() const { return spheres_.get(); }
 
  private:
   // Walks the n states of s1 -> s2 from s1 with conservative advancement; returns the index (1..n) of the first

@@ -11,6 +11,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include "puma_blocks/common/types.h"
+#include "puma_blocks/planning/arm_motion_validator.h"
 
 namespace puma_blocks {
 
@@ -22,6 +23,9 @@ struct ViaPointOptions {
   /// s: the search gives up after this long, like a planner at its time limit (only then does the result depend
   /// on the machine's speed).
   double time_limit = 1.0;
+  /// si's motion validator, when it has a sphere model: each candidate is then screened before its motions are
+  /// checked (viaPointPath). Null: no screening.
+  const ArmMotionValidator* screen = nullptr;
 };
 
 /// \brief The shortest path through one or two via points whose straight motions are valid (si's motion
@@ -30,6 +34,12 @@ struct ViaPointOptions {
 /// in the first three joints (draw in, turn, reach out). The first spread that yields a path ends the search (a
 /// wider one would be longer); candidates are checked in order of length, so the first valid one is the
 /// shortest drawn. nullopt if none. Deterministic.
+///
+/// With `options.screen`, a candidate's via points and the states about a quarter, half and three quarters along
+/// each of its motions (states its motion checks would check) go through the sphere model in one batch, and only
+/// those the spheres call colliding to the exact checker; one that collides rejects the candidate. The spheres
+/// never call free a state that collides, so the screening rejects only what the motion checks would, and the
+/// path found is the same, found sooner.
 std::optional<std::vector<JointVector>> viaPointPath(const ompl::base::SpaceInformation& si, const JointVector& from,
                                                      const JointVector& to,
                                                      const ViaPointOptions& options = ViaPointOptions{});
