@@ -243,6 +243,47 @@ bool ArmMotionValidator::collidesAtCoarseProbes(const ob::State* s1, const ob::S
   return hit;
 }
 
+bool ArmMotionValidator::screenPolyline(const JointVector* points, std::size_t count) const {
+  if (!spheres_ || count < 2) return true;
+  constexpr std::size_t kBatch = 16;
+  std::array<JointVector, kBatch> probes;
+  std::array<bool, kBatch> free{};
+  std::size_t filled = 0;
+  ob::State* scratch = si_->allocState();
+  bool ok = true;
+  const auto flush = [&]() {
+    spheres_->isValidBatch(probes.data(), filled, free.data());
+    for (std::size_t k = 0; ok && k < filled; ++k) {
+      if (free[k]) continue;
+      fromJointVector(probes[k], scratch);
+      ok = si_->isValid(scratch);
+    }
+    filled = 0;
+  };
+  const auto add = [&](const JointVector& q) {
+    probes[filled++] = q;
+    if (filled == kBatch) flush();
+  };
+  for (std::size_t e = 1; ok && e < count; ++e) {
+    const JointVector& x = points[e - 1];
+    const JointVector& y = points[e];
+    if (e + 1 < count) add(y);
+    // States i / n of the motion, as checkMotion interpolates them (RealVectorStateSpace::interpolate).
+    const unsigned int n = stepCount(x, y);
+    for (const double f : {0.5, 0.25, 0.75}) {
+      const auto i = static_cast<unsigned int>(std::lround(f * n));
+      if (i == 0 || i >= n) continue;
+      const double t = static_cast<double>(i) / n;
+      JointVector q{};
+      for (std::size_t j = 0; j < kDof; ++j) q[j] = x[j] + (y[j] - x[j]) * t;
+      add(q);
+    }
+  }
+  if (ok && filled > 0) flush();
+  si_->freeState(scratch);
+  return ok;
+}
+
 unsigned int ArmMotionValidator::stepCount(const JointVector& a, const JointVector& b) const {
   double sweep = 0.0;
   for (std::size_t j = 0; j < kDof; ++j) sweep += std::abs(b[j] - a[j]) * reach_[j];

@@ -21,41 +21,6 @@ struct Candidate {
   std::vector<JointVector> vias;  // one or two
 };
 
-// ViaPointOptions::screen: the candidate's via points and three states of each motion, the sphere model first
-// (a batch costs about what one exact check does), the exact checker where the spheres call one colliding.
-bool passesScreening(const ob::SpaceInformation& si, const ArmMotionValidator& motion, const JointVector& from,
-                     const Candidate& c, const JointVector& to, ob::State* scratch) {
-  constexpr std::size_t kMaxProbes = 2 + 3 * 3;  // two vias, three motions
-  std::array<JointVector, kMaxProbes> probes;
-  std::array<bool, kMaxProbes> free{};
-  std::size_t count = 0;
-  for (const JointVector& v : c.vias) probes[count++] = v;
-  const auto addMotion = [&](const JointVector& x, const JointVector& y) {
-    // States i / n of the motion, as its check interpolates them (RealVectorStateSpace::interpolate).
-    const unsigned int n = motion.stepCount(x, y);
-    for (const double f : {0.5, 0.25, 0.75}) {
-      const auto i = static_cast<unsigned int>(std::lround(f * n));
-      if (i == 0 || i >= n) continue;
-      const double t = static_cast<double>(i) / n;
-      JointVector q{};
-      for (std::size_t j = 0; j < kDof; ++j) q[j] = x[j] + (y[j] - x[j]) * t;
-      probes[count++] = q;
-    }
-  };
-  JointVector previous = from;
-  for (const JointVector& v : c.vias) {
-    addMotion(previous, v);
-    previous = v;
-  }
-  addMotion(previous, to);
-  motion.spheres()->isValidBatch(probes.data(), count, free.data());
-  for (std::size_t k = 0; k < count; ++k) {
-    if (free[k]) continue;
-    fromJointVector(probes[k], scratch);
-    if (!si.isValid(scratch)) return false;
-  }
-  return true;
-}
 }  // namespace
 
 std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation& si, const JointVector& from,
@@ -67,7 +32,6 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
   ob::State* b = si.allocState();
   ob::State* v = si.allocState();
   ob::State* w = si.allocState();
-  ob::State* scratch = si.allocState();
   fromJointVector(from, a);
   fromJointVector(to, b);
   std::optional<std::vector<JointVector>> found;
@@ -111,7 +75,13 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
       // The path's states: from, the vias, to. Edges are checked most-likely-to-fail first: the one between the
       // two via points (it passes the obstacle) or, with one via point, the longer; a valid edge costs the most.
       const bool screened = options.screen != nullptr && options.screen->spheres() != nullptr;
-      if (screened && !passesScreening(si, *options.screen, from, c, to, scratch)) continue;
+      if (screened) {
+        std::array<JointVector, 4> polyline{from};
+        std::size_t count = 1;
+        for (const JointVector& q : c.vias) polyline[count++] = q;
+        polyline[count++] = to;
+        if (!options.screen->screenPolyline(polyline.data(), count)) continue;
+      }
       std::vector<ob::State*> states{a};
       ob::State* vias[2] = {v, w};
       bool valid = true;
@@ -144,7 +114,6 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
   si.freeState(b);
   si.freeState(v);
   si.freeState(w);
-  si.freeState(scratch);
   return found;
 }
 

@@ -70,6 +70,14 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   /// The sphere model motions are raked with; null without one.
   const SphereChecker* spheres() const { return spheres_.get(); }
 
+  /// \brief A cheap first look at the polyline through `points` (count >= 2), for searches that try many: its
+  /// interior points and the states about a quarter, half and three quarters along each of its motions (states
+  /// checkMotion would check), through the sphere model in batches, the exact checker deciding only where the
+  /// spheres call one colliding. False only where checking the interior points and the motions would fail (the
+  /// spheres never call free what collides); true says nothing about the other states. Always true without a
+  /// sphere model. Allocates nothing but a scratch state.
+  bool screenPolyline(const JointVector* points, std::size_t count) const;
+
  private:
   // Walks the n states of s1 -> s2 from s1 with conservative advancement; returns the index (1..n) of the first
   // invalid state, or n + 1 when all are valid. `check_last` false: state n is known valid.

@@ -35,11 +35,9 @@ struct ViaPointOptions {
 /// wider one would be longer); candidates are checked in order of length, so the first valid one is the
 /// shortest drawn. nullopt if none. Deterministic.
 ///
-/// With `options.screen`, a candidate's via points and the states about a quarter, half and three quarters along
-/// each of its motions (states its motion checks would check) go through the sphere model in one batch, and only
-/// those the spheres call colliding to the exact checker; one that collides rejects the candidate. The spheres
-/// never call free a state that collides, so the screening rejects only what the motion checks would, and the
-/// path found is the same, found sooner.
+/// With `options.screen`, each candidate first goes through ArmMotionValidator::screenPolyline (a sphere batch,
+/// the exact checker where the spheres call a state colliding), which rejects only what its via points' and
+/// motions' checks would: the path found is the same, found sooner.
 std::optional<std::vector<JointVector>> viaPointPath(const ompl::base::SpaceInformation& si, const JointVector& from,
                                                      const JointVector& to,
                                                      const ViaPointOptions& options = ViaPointOptions{});
