@@ -59,6 +59,17 @@ std::vector<std::pair<JointVector, JointVector>> randomMotions(const CollisionCh
   return out;
 }
 
+// Runs `check` on the seed scene padded by 0 and 2.5 mm, each without and with a held block.
+template <class Check>
+void onSeedScenes(Check check) {
+  for (const double padding : {0.0, 0.0025}) {
+    for (const bool holding : {false, true}) {
+      SCOPED_TRACE(testing::Message() << "padding " << padding << (holding ? ", holding" : ""));
+      check(ValidatorSetup(padding, holding));
+    }
+  }
+}
+
 TEST(ConservativeAdvancement, SameAnswersAsCheckingEveryStateAndNeverAcceptsACollision) {
   for (const double padding : {0.0, 0.0025}) {
     for (const bool holding : {false, true}) {
@@ -113,66 +124,58 @@ TEST(ConservativeAdvancement, SameAnswersAsCheckingEveryStateAndNeverAcceptsACol
 }
 
 TEST(RakedMotionChecking, SameAnswersAsCheckingEveryStateWithFcl) {
-  for (const double padding : {0.0, 0.0025}) {
-    for (const bool holding : {false, true}) {
-      SCOPED_TRACE(testing::Message() << "padding " << padding << (holding ? ", holding" : ""));
-      const ValidatorSetup setup(padding, holding);
-      std::mt19937_64 rng(11);
-      ob::ScopedState<> s1(setup.si), s2(setup.si);
-      int valid = 0;
-      for (const auto& [a, b] : randomMotions(*setup.checker, 240, rng)) {
-        fromJointVector(a, s1.get());
-        fromJointVector(b, s2.get());
-        const bool every = setup.every_state->checkMotion(s1.get(), s2.get());
-        EXPECT_EQ(setup.raked->checkMotion(s1.get(), s2.get()), every);
-        valid += every;
-      }
-      EXPECT_GT(valid, 40);
-      EXPECT_LT(valid, 200);
-      // The spheres answered most states; FCL only those they called colliding.
-      EXPECT_GT(setup.raked->rakedStates(), 0u);
-      EXPECT_LT(setup.raked->rakedExactChecks(), setup.raked->rakedStates() / 2);
+  onSeedScenes([](const ValidatorSetup& setup) {
+    std::mt19937_64 rng(11);
+    ob::ScopedState<> s1(setup.si), s2(setup.si);
+    int valid = 0;
+    for (const auto& [a, b] : randomMotions(*setup.checker, 240, rng)) {
+      fromJointVector(a, s1.get());
+      fromJointVector(b, s2.get());
+      const bool every = setup.every_state->checkMotion(s1.get(), s2.get());
+      EXPECT_EQ(setup.raked->checkMotion(s1.get(), s2.get()), every);
+      valid += every;
     }
-  }
+    EXPECT_GT(valid, 40);
+    EXPECT_LT(valid, 200);
+    // The spheres answered most states; FCL only those they called colliding.
+    EXPECT_GT(setup.raked->rakedStates(), 0u);
+    EXPECT_LT(setup.raked->rakedExactChecks(), setup.raked->rakedStates() / 2);
+  });
 }
 
 // screenPolyline rejects a polyline only where checking its interior points and its motions state by state
 // would: over random three-edge polylines from valid states (some free, most blocked), never a free one, and it
 // rejects some of the blocked ones (the screening is worth running). Without spheres it accepts everything.
 TEST(ScreenPolyline, RejectsOnlyWhatTheMotionChecksRejectAndCatchesSome) {
-  for (const double padding : {0.0, 0.0025}) {
-    for (const bool holding : {false, true}) {
-      SCOPED_TRACE(testing::Message() << "padding " << padding << (holding ? ", holding" : ""));
-      const ValidatorSetup setup(padding, holding);
-      std::mt19937_64 rng(12);
-      ob::ScopedState<> s1(setup.si), s2(setup.si);
-      const auto motions = randomMotions(*setup.checker, 180, rng);
-      int rejected = 0, blocked = 0;
-      for (std::size_t m = 0; m < motions.size(); ++m) {
-        const auto& [a, b] = motions[m];
-        // a -> two points off the line -> b, the offsets growing with m.
-        std::array<JointVector, 4> polyline{a, a, b, b};
-        const double off = 0.05 + 0.5 * static_cast<double>(m % 6) / 6.0;
-        for (std::size_t j = 0; j < kDof; ++j) {
-          polyline[1][j] = a[j] + (b[j] - a[j]) / 3.0 + off * std::normal_distribution<double>(0.0, 1.0)(rng);
-          polyline[2][j] = a[j] + 2.0 * (b[j] - a[j]) / 3.0 + off * std::normal_distribution<double>(0.0, 1.0)(rng);
-        }
-        bool exact = true;
-        for (std::size_t k = 1; exact && k < polyline.size(); ++k) {
-          fromJointVector(polyline[k - 1], s1.get());
-          fromJointVector(polyline[k], s2.get());
-          exact = setup.si->satisfiesBounds(s2.get()) && setup.every_state->checkMotion(s1.get(), s2.get());
-        }
-        const bool screened = setup.raked->screenPolyline(polyline.data(), polyline.size());
-        if (exact) EXPECT_TRUE(screened) << "polyline " << m << " is free but was screened out";
-        blocked += !exact;
-        rejected += !screened;
-        EXPECT_TRUE(setup.advancing->screenPolyline(polyline.data(), polyline.size())) << "no spheres, no screening";
+  onSeedScenes([](const ValidatorSetup& setup) {
+    std::mt19937_64 rng(12);
+    ob::ScopedState<> s1(setup.si), s2(setup.si);
+    const auto motions = randomMotions(*setup.checker, 180, rng);
+    int rejected = 0, blocked = 0;
+    for (std::size_t m = 0; m < motions.size(); ++m) {
+      const auto& [a, b] = motions[m];
+      // a -> two points off the line -> b, the offsets growing with m.
+      std::array<JointVector, 4> polyline{a, a, b, b};
+      const double off = 0.05 + 0.5 * static_cast<double>(m % 6) / 6.0;
+      for (std::size_t j = 0; j < kDof; ++j) {
+        polyline[1][j] = a[j] + (b[j] - a[j]) / 3.0 + off * std::normal_distribution<double>(0.0, 1.0)(rng);
+        polyline[2][j] = a[j] + 2.0 * (b[j] - a[j]) / 3.0 + off * std::normal_distribution<double>(0.0, 1.0)(rng);
       }
-      EXPECT_GT(blocked, 40);
-      EXPECT_GT(rejected, blocked / 3) << "the screening caught too few of the blocked polylines";
+      bool exact = true;
+      for (std::size_t k = 1; exact && k < polyline.size(); ++k) {
+        fromJointVector(polyline[k - 1], s1.get());
+        fromJointVector(polyline[k], s2.get());
+        exact = setup.si->satisfiesBounds(s2.get()) && setup.every_state->checkMotion(s1.get(), s2.get());
+      }
+      const bool screened = setup.raked->screenPolyline(polyline.data(), polyline.size());
+      if (exact) EXPECT_TRUE(screened) << "polyline " << m << " is free but was screened out";
+      blocked += !exact;
+      rejected += !screened;
+      EXPECT_TRUE(setup.advancing->screenPolyline(polyline.data(), polyline.size())) << "no spheres, no screening";
     }
-  }
+    EXPECT_GT(blocked, 40);
+    EXPECT_GT(rejected, blocked / 3) << "the screening caught too few of the blocked polylines";
+  });
 }
 
 TEST(ConservativeAdvancement, AFreeMotionFarFromEverythingNeedsFewChecks) {
