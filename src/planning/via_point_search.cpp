@@ -20,7 +20,6 @@ struct Candidate {
   double length = 0.0;
   std::vector<JointVector> vias;  // one or two
 };
-
 }  // namespace
 
 std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation& si, const JointVector& from,
@@ -72,8 +71,8 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
                      [](const Candidate& x, const Candidate& y) { return x.length < y.length; });
     for (const Candidate& c : candidates) {
       if (std::chrono::steady_clock::now() > deadline) break;
-      // The path's states: from, the vias, to. Edges are checked most-likely-to-fail first: the one between the
-      // two via points (it passes the obstacle) or, with one via point, the longer; a valid edge costs the most.
+      // Most candidates collide: one sphere batch over their via points and motions (FCL asked only about what it
+      // flags) rejects them sooner than the via points' and motions' own checks.
       const bool screened = options.screen != nullptr && options.screen->spheres() != nullptr;
       if (screened) {
         std::array<JointVector, 4> polyline{from};
@@ -82,6 +81,8 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
         polyline[count++] = to;
         if (!options.screen->screenPolyline(polyline.data(), count)) continue;
       }
+      // The path's states: from, the vias, to. Edges are checked most-likely-to-fail first: the one between the
+      // two via points (it passes the obstacle) or, with one via point, the longer; a valid edge costs the most.
       std::vector<ob::State*> states{a};
       ob::State* vias[2] = {v, w};
       bool valid = true;
