@@ -103,6 +103,8 @@ inline BoundedCliRun runCliWithin(const std::vector<std::string>& args, std::chr
   r.run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.run.out = readFile(out_path);
   r.run.err = readFile(err_path);
+  std::remove(out_path.c_str());
+  std::remove(err_path.c_str());
   return r;
 }
 

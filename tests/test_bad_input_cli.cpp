@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.h"
+#include "scratch_dir.h"
 
 namespace {
 
@@ -23,9 +24,8 @@ using puma_blocks::testing_support::CliRun;
 using puma_blocks::testing_support::runCli;
 
 fs::path tempDir() {
-  const fs::path d = fs::path(::testing::TempDir()) / ("puma_blocks_bad_input_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  return d;
+  static const puma_blocks::testing_support::ScratchDir scratch("bad_input");
+  return scratch.path();
 }
 
 std::string writeTemp(const std::string& name, const std::string& text) {

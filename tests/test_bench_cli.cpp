@@ -22,6 +22,7 @@
 #include <ompl/config.h>
 
 #include "cli_runner.h"
+#include "scratch_dir.h"
 
 namespace puma_blocks {
 namespace {
@@ -31,7 +32,8 @@ using testing_support::runCli;
 namespace fs = std::filesystem;
 
 std::string tempDir(const std::string& name) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("puma_blocks_bench_" + std::to_string(::getpid()) + "_" + name);
+  static const testing_support::ScratchDir scratch("bench");
+  const fs::path p = scratch / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();

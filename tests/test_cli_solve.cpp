@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
+#include "scratch_dir.h"
 
 namespace puma_blocks {
 namespace {
@@ -16,7 +17,8 @@ using testing_support::runCli;
 namespace fs = std::filesystem;
 
 std::string tempDir(const std::string& name) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("puma_blocks_" + name);
+  static const testing_support::ScratchDir scratch("cli_solve");
+  const fs::path p = scratch / name;
   fs::remove_all(p);
   return p.string();
 }

@@ -9,6 +9,7 @@
 
 #include "puma_blocks/collision/self_collision_analysis.h"
 #include "puma_blocks/common/input_error.h"
+#include "scratch_dir.h"
 #include "test_collision_support.h"
 
 namespace puma_blocks {
@@ -17,8 +18,8 @@ namespace {
 using Reason = SelfCollisionPairResult::Reason;
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  // Per process: other builds of this suite may run at the same time.
-  const std::string path = ::testing::TempDir() + std::to_string(::getpid()) + "_" + name;
+  static const testing_support::ScratchDir scratch("self_matrix");
+  const std::string path = (scratch / name).string();
   std::ofstream(path) << text;
   return path;
 }

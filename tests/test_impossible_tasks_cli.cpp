@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
+#include "scratch_dir.h"
 
 namespace {
 
@@ -40,7 +41,8 @@ std::chrono::milliseconds guard(int planner_calls) {
 }
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / ("puma_blocks_impossible_" + std::to_string(getpid())) / name;
+  static const puma_blocks::testing_support::ScratchDir scratch("impossible");
+  const fs::path d = scratch / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
