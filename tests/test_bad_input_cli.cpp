@@ -85,7 +85,8 @@ TEST(BadInputCli, MotionOptionsOutOfRangeExitTwoNamingTheOption) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"--timing smooth", "--timing"},        {"--margin -0.001", "--margin"},     {"--margin nan", "--margin"},
       {"--max-deviation 0", "--max-deviation"}, {"--sample-period 0", "--sample-period"},
-      {"--sample-period 5", "--sample-period"}, {"--attempts 0", "--attempts"}};
+      {"--sample-period 5", "--sample-period"}, {"--attempts 0", "--attempts"},
+      {"--threads -1", "--threads: expected a whole number from 0 to 64, got -1"}, {"--threads 65", "--threads"}};
   for (const auto& [arguments, option] : cases) {
     const CliRun solve = runCli("solve scenarios/seed-4-one-stack.yaml --quiet " + arguments, "bad_input_motion");
     EXPECT_EQ(solve.code, 2) << arguments << ": " << solve.err;

@@ -1,4 +1,5 @@
-// Planning from several threads at once (the threaded benchmark path), and a cancellation from another thread.
+// Planning from several threads at once (the threaded benchmark path), a cancellation from another thread, and a
+// solve whose final re-check and clearances run on several threads.
 // scripts/sanitize runs this file under ThreadSanitizer (suite "Concurrency").
 
 #include <atomic>
@@ -12,6 +13,7 @@
 #include "puma_blocks/common/cancellation.h"
 #include "puma_blocks/planning/motion_planner.h"
 #include "test_collision_support.h"
+#include "test_task_support.h"
 
 namespace {
 
@@ -77,6 +79,30 @@ TEST(Concurrency, CancelFromAnotherThreadStopsEveryPlanner) {
   // A new plan after the request is refused at once until the flag is cleared.
   EXPECT_EQ(planMotion(checker, kFrom, kTo, options).message, "interrupted");
   clearCancel();
+}
+
+// The re-check and the clearance measurements take a motion a thread: the same trajectory and records as one thread.
+TEST(Concurrency, ThreadedRecheckGivesTheSerialSolve) {
+  clearCancel();
+  test::Fixture f = test::load("seed-3-scattered");
+  f.options.threads = 1;
+  const TaskResult serial = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(serial.solved) << serial.failure;
+  f.options.threads = 3;
+  const TaskResult threaded = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(threaded.solved) << threaded.failure;
+  ASSERT_EQ(threaded.trajectory.points.size(), serial.trajectory.points.size());
+  for (std::size_t i = 0; i < serial.trajectory.points.size(); ++i)
+    ASSERT_EQ(threaded.trajectory.points[i].q, serial.trajectory.points[i].q) << "sample " << i;
+  EXPECT_EQ(threaded.checked_states, serial.checked_states);
+  EXPECT_EQ(threaded.recheck_bounds, serial.recheck_bounds);
+  EXPECT_EQ(threaded.min_clearance, serial.min_clearance);
+  ASSERT_EQ(threaded.moves.size(), serial.moves.size());
+  for (std::size_t m = 0; m < serial.moves.size(); ++m)
+    for (std::size_t k = 0; k < serial.moves[m].motions.size(); ++k) {
+      EXPECT_EQ(threaded.moves[m].motions[k].min_clearance, serial.moves[m].motions[k].min_clearance);
+      EXPECT_EQ(threaded.moves[m].motions[k].joint_length, serial.moves[m].motions[k].joint_length);
+    }
 }
 
 }  // namespace

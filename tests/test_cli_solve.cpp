@@ -33,10 +33,12 @@ nlohmann::json withoutTimes(nlohmann::json j) {
   return j;
 }
 
-TEST(CliSolve, WritesTheSolutionAndTrajectoryIdenticallyForTheSameSeed) {
+// Also with another number of threads: the re-check and the clearances split the motions among them.
+TEST(CliSolve, WritesTheSolutionAndTrajectoryIdenticallyForTheSameSeedWithAnyThreads) {
   const std::string a = tempDir("solve_a"), b = tempDir("solve_b");
-  const auto ra = runCli("solve scenarios/seed-5-two-stacks.yaml --seed 3 --quiet --out '" + a + "'", "solve_a");
-  const auto rb = runCli("solve scenarios/seed-5-two-stacks.yaml --seed 3 --quiet --out '" + b + "'", "solve_b");
+  const std::string solve = "solve scenarios/seed-5-two-stacks.yaml --seed 3 --quiet";
+  const auto ra = runCli(solve + " --threads 1 --out '" + a + "'", "solve_a");
+  const auto rb = runCli(solve + " --threads 3 --out '" + b + "'", "solve_b");
   ASSERT_EQ(ra.code, 0) << ra.out << ra.err;
   ASSERT_EQ(rb.code, 0) << rb.out << rb.err;
   EXPECT_EQ(readFile(a + "/trajectory.csv"), readFile(b + "/trajectory.csv"));

@@ -157,6 +157,8 @@ int runSolve(const std::vector<std::string>& args) {
                        "keep the faster transfers (shorter motion on most scenes with the wall, 1.5-2x the planning)")
       ("strict-margin", "a move that cannot keep the margin fails (default: it keeps half, then none, and says so)")
       ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
+      ("threads", po::value<long>()->default_value(0),
+       "threads for the final re-check and the clearances (0: one a core, at most 4); the output is the same with any")
       ("out", po::value<std::string>(), "write DIR/solution.json and DIR/trajectory.csv")
       ("html", po::value<std::string>(), "write a self-contained 3D view of the solution (HTML) to this file")
       ("quiet", "print only the summary")
@@ -193,6 +195,10 @@ int runSolve(const std::vector<std::string>& args) {
   task.compare_arms = vm.count("compare-arms") > 0;
   if (!(std::isfinite(task.margin) && task.margin >= 0.0))
     throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));
+  const long threads = vm["threads"].as<long>();
+  if (threads < 0 || threads > 64)
+    throw UsageError("--threads: expected a whole number from 0 to 64, got " + std::to_string(threads));
+  task.threads = static_cast<unsigned>(threads);
   task.limits = scene.limits;
   const std::string out = vm.count("out") ? vm["out"].as<std::string>() : "";
   // The folder is made now so that an unwritable one fails before minutes of planning.

@@ -1,5 +1,6 @@
 #include "puma_blocks/task/task_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include "puma_blocks/common/cancellation.h"
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/common/parallel_for.h"
 #include "puma_blocks/model/forward_kinematics.h"
 #include "puma_blocks/task/grasp_candidates.h"
 #include "puma_blocks/task/blend_repair.h"
@@ -498,22 +500,37 @@ void TaskRun::reportCheckFailure(std::size_t motion, double t, const JointVector
 // valid are skipped; those found free are marked.
 std::vector<CheckFailure> TaskRun::checkTrajectory(std::vector<bool>& valid) {
   // Every motion re-checked on its own scene, along the timed trajectory: continuously where distance bounds
-  // vouch for it, state by state finer than the planner checked where they cannot.
+  // vouch for it, state by state finer than the planner checked where they cannot. The motions are independent
+  // (each checker is immutable), so they are checked side by side and gathered in order.
   RecheckOptions recheck;
   recheck.check_step = options_.check_step;
   recheck.acceleration = options_.limits.accelerationLimits();
-  std::vector<CheckFailure> failures;
-  for (std::size_t index = 0; index < motions_.size(); ++index) {
-    if (valid[index]) continue;
-    const PlannedMotion& m = motions_[index];
+  std::vector<std::size_t> pending;
+  for (std::size_t index = 0; index < motions_.size(); ++index)
+    if (!valid[index]) pending.push_back(index);
+  // Longest first, so that no thread is left with a long transfer when the others are done.
+  std::vector<std::size_t> order(pending.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  const auto span = [&](std::size_t k) {
+    return motions_[pending[k]].record.t_end - motions_[pending[k]].record.t_start;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return span(x) > span(y); });
+  std::vector<RecheckResult> checked(pending.size());
+  parallelFor(order.size(), options_.threads, [&](std::size_t o) {
+    const std::size_t k = order[o];
+    const PlannedMotion& m = motions_[pending[k]];
     const auto [a, b] = sampleCover(result_.trajectory, m.record.t_start, m.record.t_end);
-    const RecheckResult r = recheckTrajectory(*m.checker, result_.trajectory, a, b, recheck);
+    checked[k] = recheckTrajectory(*m.checker, result_.trajectory, a, b, recheck);
+  });
+  std::vector<CheckFailure> failures;
+  for (std::size_t k = 0; k < pending.size(); ++k) {
+    const RecheckResult& r = checked[k];
     result_.checked_states += r.exact_checks;
     result_.recheck_bounds += r.bounds;
     if (!r.valid)
-      failures.push_back(CheckFailure{index, r.t, r.q});
+      failures.push_back(CheckFailure{pending[k], r.t, r.q});
     else
-      valid[index] = true;
+      valid[pending[k]] = true;
   }
   return failures;
 }
@@ -531,9 +548,8 @@ void TaskRun::measureMotions() {
   constexpr double kLengthStep = 0.01;  // s between the states whose distances are summed
   // Distance queries cost ten validity checks or more: transfers get 24 samples, tool lines (short, slow) 6.
   constexpr int kTransferClearanceSamples = 24, kToolLineClearanceSamples = 6;
-  double min_clearance = std::numeric_limits<double>::infinity();
-  std::map<int, std::size_t> record_index;
-  for (std::size_t i = 0; i < n; ++i) {
+  // Each motion measured on its own (side by side, like the re-check), into its own record.
+  parallelFor(n, options_.threads, [&](std::size_t i) {
     PlannedMotion& m = motions_[i];
     MotionRecord& rec = m.record;
     const auto steps = static_cast<long>(std::ceil((own[i + 1] - own[i]) / kLengthStep));
@@ -552,8 +568,12 @@ void TaskRun::measureMotions() {
     const auto [a, b] = sampleCover(trajectory, rec.t_start, rec.t_end);
     const CollisionChecker& scene = m.clearance_checker ? *m.clearance_checker : *m.checker;
     const int samples = isToolLine(rec.kind) ? kToolLineClearanceSamples : kTransferClearanceSamples;
-    rec.min_clearance = sampledClearance(scene, trajectory, a, b, samples,
-                                         std::numeric_limits<double>::infinity());
+    rec.min_clearance = sampledClearance(scene, trajectory, a, b, samples, std::numeric_limits<double>::infinity());
+  });
+  double min_clearance = std::numeric_limits<double>::infinity();
+  std::map<int, std::size_t> record_index;
+  for (std::size_t i = 0; i < n; ++i) {
+    const MotionRecord& rec = motions_[i].record;
     if (!isToolLine(rec.kind)) min_clearance = std::min(min_clearance, rec.min_clearance);
     if (motion_move_[i] >= 0) {
       MoveRecord& move = result_.moves[static_cast<std::size_t>(motion_move_[i])];

@@ -1,0 +1,52 @@
+#include "puma_blocks/common/parallel_for.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+namespace puma_blocks {
+
+unsigned defaultThreads() noexcept {
+  return std::clamp(std::thread::hardware_concurrency(), 1u, kMaxThreads);
+}
+
+void parallelFor(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& work) {
+  if (threads == 0) threads = defaultThreads();
+  const std::size_t count = std::min<std::size_t>(threads, n);
+  if (count <= 1) {  // no thread started for one piece, or for one thread
+    for (std::size_t i = 0; i < n; ++i) work(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_lock;
+  const auto run = [&] {
+    for (std::size_t i = next++; i < n && !failed.load(); i = next++) {
+      try {
+        work(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_lock);
+        if (!failed.exchange(true)) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(count - 1);
+  for (std::size_t t = 1; t < count; ++t) {
+    try {
+      pool.emplace_back(run);
+    } catch (const std::system_error&) {  // no more threads to be had: the ones running do the rest
+      break;
+    }
+  }
+  run();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace puma_blocks
