@@ -287,6 +287,64 @@ TEST(TimeParameterize, TaskOfMixedSegmentsRestsAtEveryGraspAndRelease) {
   }
 }
 
+// Blend repair times the same segments again with a corner rounded less: the runs it did not touch are taken
+// from SpanTimings, and the answer is the one timing everything afresh gives, to the bit.
+TEST(TimeParameterize, ReusedRunsGiveTheFreshTimingToTheBit) {
+  const KinematicLimits limits = pumaLimits();
+  const JointVector above{0.3, 0.8, -0.9, 0.0, 0.6, 0.0};
+  std::vector<PathSegment> segments = polylineSegments({{0, 0, 0, 0, 0, 0}, {0.2, 0.4, -0.4, 0, 0.3, 0}, above});
+  segments.push_back(functionSegment([above](double s) {
+    JointVector q = above;
+    q[1] += 0.1 * s;
+    return q;
+  }));
+  const JointVector below = segments.back().q(1.0);
+  const std::vector<PathSegment> back =
+      polylineSegments({below, {-0.4, 0.6, -0.5, 0.2, 0.2, 0.5}, {-0.6, 0.2, -0.2, 0.4, 0.1, 0.9}, {0, 0, 0, 0, 0, 0}});
+  segments.insert(segments.end(), back.begin(), back.end());
+  TimingOptions options;
+  options.blend = true;
+  options.max_deviation = 0.2;
+  const auto expectSame = [](const Trajectory& got, const Trajectory& fresh) {
+    ASSERT_EQ(got.points.size(), fresh.points.size());
+    for (std::size_t k = 0; k < got.points.size(); ++k) {
+      ASSERT_EQ(got.points[k].t, fresh.points[k].t) << k;
+      ASSERT_EQ(got.points[k].q, fresh.points[k].q) << k;
+      ASSERT_EQ(got.points[k].qd, fresh.points[k].qd) << k;
+      ASSERT_EQ(got.points[k].qdd, fresh.points[k].qdd) << k;
+    }
+    ASSERT_EQ(got.segment_times.size(), fresh.segment_times.size());
+    for (std::size_t k = 0; k < got.segment_times.size(); ++k) {
+      EXPECT_EQ(got.segment_times[k].t0, fresh.segment_times[k].t0) << k;
+      EXPECT_EQ(got.segment_times[k].t1, fresh.segment_times[k].t1) << k;
+    }
+    ASSERT_EQ(got.blends.size(), fresh.blends.size());
+    for (std::size_t k = 0; k < got.blends.size(); ++k) {
+      EXPECT_EQ(got.blends[k].segment, fresh.blends[k].segment);
+      EXPECT_EQ(got.blends[k].t0, fresh.blends[k].t0);
+      EXPECT_EQ(got.blends[k].t1, fresh.blends[k].t1);
+    }
+  };
+  SpanTimings reuse;
+  const Trajectory first = timeParameterize(segments, limits, options, reuse);
+  expectSame(first, timeParameterize(segments, limits, options));
+  EXPECT_EQ(reuse.timed(), 2);  // the two polyline runs; the function segment is timed every time
+  EXPECT_EQ(reuse.reused(), 0);
+  // The last run's second corner rounded less: that run timed again, the first taken as it was.
+  segments[segments.size() - 2].blend_deviation = 0.05;
+  const Trajectory repaired = timeParameterize(segments, limits, options, reuse);
+  EXPECT_EQ(reuse.timed(), 1);
+  EXPECT_EQ(reuse.reused(), 1);
+  expectSame(repaired, timeParameterize(segments, limits, options));
+  EXPECT_GT(repaired.duration(), first.duration());  // a smaller arc is passed slower
+  // Moved end points are a different run, whatever its deviations.
+  segments[0].linear->to[0] += 0.1;
+  segments[1].linear->from[0] += 0.1;
+  expectSame(timeParameterize(segments, limits, options, reuse), timeParameterize(segments, limits, options));
+  EXPECT_EQ(reuse.timed(), 1);
+  EXPECT_EQ(reuse.reused(), 1);
+}
+
 TEST(TimeParameterize, IsDeterministic) {
   const KinematicLimits limits = pumaLimits();
   const std::vector<PathSegment> segments{functionSegment(curved), linearSegment(curved(1.0), curved(0.0))};

@@ -32,8 +32,9 @@ BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const Kinema
   BlendRepair out;
   std::vector<int> changed(segments.size());
   for (std::size_t k = 0; k < segments.size(); ++k) changed[k] = static_cast<int>(k);
+  SpanTimings reuse;  // each round re-times only the runs whose corners it changed
   for (;;) {
-    out.trajectory = timeParameterize(segments, limits, options);
+    out.trajectory = timeParameterize(segments, limits, options, reuse);
     ++out.rounds;
     out.collisions = check(out.trajectory, changed);
     if (out.collisions.empty() || !options.blend || out.rounds > max_rounds) return out;

@@ -187,13 +187,51 @@ std::size_t runEnd(const std::vector<PathSegment>& segments, std::size_t first, 
   return last;
 }
 
+// Whether the run kept in `run` was made from segments[first .. last] as they are now.
+bool sameRun(const std::vector<PathSegment>& segments, std::size_t first, std::size_t last,
+             const std::vector<PathSegment::Line>& lines, const std::vector<double>& deviations,
+             const std::vector<bool>& rests) {
+  if (lines.size() != last - first + 1) return false;
+  for (std::size_t k = first; k <= last; ++k) {
+    const PathSegment& x = segments[k];
+    const std::size_t i = k - first;
+    if (!x.linear || x.linear->from != lines[i].from || x.linear->to != lines[i].to ||
+        x.blend_deviation != deviations[i] || x.rest_at_end != rests[i])
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+struct SpanTimings::Run {
+  bool kept = false;
+  // What it was made from: segments[first .. first + lines.size() - 1].
+  std::vector<PathSegment::Line> lines;
+  std::vector<double> deviations;
+  std::vector<bool> rests;
+  // What it made, in times from the run's start.
+  std::vector<TimedPath::Piece> pieces;
+  std::vector<Trajectory::SegmentTime> times;
+  std::vector<Trajectory::Blend> blends;
+};
+
+SpanTimings::SpanTimings() = default;
+SpanTimings::~SpanTimings() = default;
 
 Trajectory timeParameterize(const std::vector<PathSegment>& segments, const KinematicLimits& limits,
                             const TimingOptions& options) {
+  SpanTimings fresh;
+  return timeParameterize(segments, limits, options, fresh);
+}
+
+Trajectory timeParameterize(const std::vector<PathSegment>& segments, const KinematicLimits& limits,
+                            const TimingOptions& options, SpanTimings& reuse) {
   validateOptions(options);
   limits.validate("KinematicLimits");
   const JointLimits joint_limits{limits.velocityLimits(), limits.accelerationLimits()};
+  reuse.reused_ = reuse.timed_ = 0;
+  reuse.runs_.resize(segments.size());
 
   auto path = std::make_shared<TimedPath>();
   if (segments.empty()) {
@@ -218,7 +256,35 @@ Trajectory timeParameterize(const std::vector<PathSegment>& segments, const Kine
       start = segments[first].linear->from;
       end = segments[last].linear->to;
       if (first > 0) requireContinuity(segments, first, previous_end, start, options.continuity_tolerance);
-      appendLinearRun(*path, segments, first, last, options.blend, options, joint_limits, timing);
+      SpanTimings::Run& run = reuse.runs_[first];
+      if (run.kept && sameRun(segments, first, last, run.lines, run.deviations, run.rests)) {
+        ++reuse.reused_;
+      } else {
+        // Timed on a path of its own from t = 0, so that a run taken from here later is the same to the bit.
+        ++reuse.timed_;
+        TimedPath own;
+        const std::size_t blends_before = timing.blends.size();
+        appendLinearRun(own, segments, first, last, options.blend, options, joint_limits, timing);
+        run = SpanTimings::Run{};
+        run.kept = true;
+        for (std::size_t k = first; k <= last; ++k) {
+          run.lines.push_back(*segments[k].linear);
+          run.deviations.push_back(segments[k].blend_deviation);
+          run.rests.push_back(segments[k].rest_at_end);
+          run.times.push_back(timing.segment_times[k]);
+        }
+        run.pieces = own.pieces();
+        run.blends.assign(timing.blends.begin() + static_cast<std::ptrdiff_t>(blends_before), timing.blends.end());
+        timing.blends.resize(blends_before);
+      }
+      for (const TimedPath::Piece& piece : run.pieces) path->append(piece.curve, piece.profile);
+      for (std::size_t k = first; k <= last; ++k)
+        timing.segment_times[k] = {span.t0 + run.times[k - first].t0, span.t0 + run.times[k - first].t1};
+      for (Trajectory::Blend b : run.blends) {
+        b.t0 += span.t0;
+        b.t1 += span.t0;
+        timing.blends.push_back(b);
+      }
     } else {
       auto curve = std::make_shared<FunctionCurve>(segments[first].q, std::string(kSource) + ": " +
                                                                           segmentName(segments, first),
@@ -229,6 +295,7 @@ Trajectory timeParameterize(const std::vector<PathSegment>& segments, const Kine
       const double t0 = path->duration();
       appendFunction(*path, curve, joint_limits);
       timing.segment_times[first] = {t0, path->duration()};
+      reuse.runs_[first].kept = false;
     }
     span.t1 = path->duration();
     spans.push_back(span);

@@ -1,6 +1,7 @@
 #pragma once
 // Time parameterisation of a task's joint path under per-joint velocity and acceleration limits.
 
+#include <memory>
 #include <vector>
 
 #include "puma_blocks/trajectory/function_curve.h"
@@ -50,5 +51,33 @@ struct TimingOptions {
 /// do not meet (naming `segments[k]` and its label).
 Trajectory timeParameterize(const std::vector<PathSegment>& segments, const KinematicLimits& limits,
                             const TimingOptions& options = TimingOptions{});
+
+/// \brief What timeParameterize() made of each blended run of linear segments, kept for the next call. Blend
+/// repair times the same segments again and again with a few corners rounded less; the runs whose segments are
+/// unchanged (end points, rests and blend deviations) are taken from here instead of timed again. The answer is
+/// the same to the bit with or without it. One SpanTimings serves one `limits` and `options`.
+class SpanTimings {
+ public:
+  SpanTimings();
+  ~SpanTimings();
+  SpanTimings(const SpanTimings&) = delete;
+  SpanTimings& operator=(const SpanTimings&) = delete;
+
+  /// Runs the last call took from here.
+  int reused() const { return reused_; }
+  /// Runs the last call timed (and kept here); function segments are timed every time and counted in neither.
+  int timed() const { return timed_; }
+
+ private:
+  struct Run;
+  std::vector<Run> runs_;  // by the index of the run's first segment; empty where none is kept
+  int reused_ = 0, timed_ = 0;
+  friend Trajectory timeParameterize(const std::vector<PathSegment>&, const KinematicLimits&, const TimingOptions&,
+                                     SpanTimings&);
+};
+
+/// \brief timeParameterize() reusing the runs `reuse` kept from the last call (see SpanTimings), which it updates.
+Trajectory timeParameterize(const std::vector<PathSegment>& segments, const KinematicLimits& limits,
+                            const TimingOptions& options, SpanTimings& reuse);
 
 }  // namespace puma_blocks
