@@ -4,12 +4,14 @@
 // shorter than the planner's shortcut paths.
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "planning_queries.h"
 #include "puma_blocks/planning/motion_planner.h"
+#include "puma_blocks/planning/partial_shortcut.h"
 #include "puma_blocks/planning/planning_setup.h"
 #include "puma_blocks/planning/via_point_search.h"
 #include "test_collision_support.h"
@@ -115,6 +117,63 @@ TEST(PathShortening, ScreeningViaPointsWithTheSpheresFindsTheSamePath) {
     }
   }
   EXPECT_GE(found, 25) << "too few seeds found a via-point path to compare";
+}
+
+// Each joint's travel along a path, summed over its edges.
+JointVector jointTravel(const std::vector<JointVector>& path) {
+  JointVector travel{};
+  for (std::size_t i = 1; i < path.size(); ++i)
+    for (std::size_t j = 0; j < kDof; ++j) travel[j] += std::abs(path[i][j] - path[i - 1][j]);
+  return travel;
+}
+
+TEST(PathShortening, AnOvershootInOpenSpaceGoesBackToTheNearerNeighbour) {
+  const auto checker = seedScene();
+  const JointVector from = testing_support::aboveBlocks();
+  const PlanningSetup setup = makePlanningSetup(checker, from, from, PlanOptions{}, SetupDescription::Brief);
+  JointVector to = from, via = from;
+  to[0] -= 0.2;  // away from the wall
+  via[0] -= 0.35;  // beyond both ends in joint 1
+  via[5] += 0.3;   // and in joint 6
+  std::vector<JointVector> path{from, via, to};
+  ASSERT_TRUE(straightMotionValid(*checker, from, via, 0.001) && straightMotionValid(*checker, via, to, 0.001));
+  EXPECT_EQ(clampOvershoots(*setup.simple->getSpaceInformation(), path), 2);
+  EXPECT_EQ(path[1][0], to[0]);    // the nearer neighbour's value
+  EXPECT_EQ(path[1][5], from[5]);  // both neighbours have the same
+  for (std::size_t j = 1; j < 5; ++j) EXPECT_EQ(path[1][j], via[j]) << "joint " << j + 1;
+  EXPECT_EQ(path.front(), from);
+  EXPECT_EQ(path.back(), to);
+}
+
+// Round the wall the detours must overshoot in some joints (the elbow folds and unfolds): what the clamp takes out
+// keeps every edge valid and no joint's travel longer.
+TEST(PathShortening, ClampingOvershootsRoundTheWallKeepsThePathValidAndNoJointLonger) {
+  const double padding = 0.5 * PlanOptions{}.max_step;
+  const auto checker = seedScene(padding);
+  const auto scene = seedScene();
+  const JointVector from = testing_support::aboveBlocks(), to = testing_support::aboveDestination();
+  const PlanningSetup setup = makePlanningSetup(checker, from, to, PlanOptions{}, SetupDescription::Brief);
+  int paths = 0, kept = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    ViaPointOptions via;
+    via.samples_per_spread = 360;
+    via.seed = seed;
+    const auto found = viaPointPath(*setup.simple->getSpaceInformation(), from, to, via);
+    if (!found) continue;
+    ++paths;
+    std::vector<JointVector> path = *found;
+    kept += clampOvershoots(*setup.simple->getSpaceInformation(), path);
+    ASSERT_EQ(path.size(), found->size());
+    EXPECT_EQ(path.front(), from);
+    EXPECT_EQ(path.back(), to);
+    const JointVector before = jointTravel(*found), after = jointTravel(path);
+    for (std::size_t j = 0; j < kDof; ++j) EXPECT_LE(after[j], before[j] + 1e-12) << "seed " << seed << " joint " << j + 1;
+    for (std::size_t i = 1; i < path.size(); ++i)
+      ASSERT_TRUE(straightMotionValid(*scene, path[i - 1], path[i], 0.2 * PlanOptions{}.max_step))
+          << "seed " << seed << " edge " << i;
+  }
+  EXPECT_GE(paths, 8);
+  EXPECT_GT(kept, 0) << "no overshoot was taken out of any detour";
 }
 
 TEST(PathShortening, MoreAttemptsNeverGiveALongerPath) {

@@ -204,6 +204,7 @@ void partiallyShortcut(const PlanningSetup& setup, const PlanOptions& options, P
     }
     shorten(*setup.simple->getPathSimplifier(), path);
     fillStates(path, waypoints);
+    clampOvershoots(*setup.simple->getSpaceInformation(), waypoints);
     if (pathLength(waypoints) < result.path_length)
       setPath(result, std::move(waypoints), *setup.motion, options.interpolate);
   }

@@ -66,6 +66,28 @@ class EdgeChecker {
 
 }  // namespace
 
+int clampOvershoots(const ob::SpaceInformation& si, std::vector<JointVector>& path) {
+  if (path.size() < 3) return 0;
+  EdgeChecker edges(si);
+  int kept = 0;
+  for (std::size_t v = 1; v + 1 < path.size(); ++v)
+    for (std::size_t j = 0; j < kDof; ++j) {
+      const double lo = std::min(path[v - 1][j], path[v + 1][j]), hi = std::max(path[v - 1][j], path[v + 1][j]);
+      const double now = path[v][j], target = std::clamp(now, lo, hi);
+      if (target == now) continue;
+      for (double f : {1.0, 0.5, 0.25}) {
+        JointVector q = path[v];
+        q[j] = now + f * (target - now);
+        if (edges.valid(path[v - 1], q) && edges.valid(q, path[v + 1])) {
+          path[v] = q;
+          ++kept;
+          break;
+        }
+      }
+    }
+  return kept;
+}
+
 int partialShortcut(const ob::SpaceInformation& si, std::vector<JointVector>& path,
                     const PartialShortcutOptions& options) {
   if (path.size() < 3) return 0;

@@ -27,4 +27,10 @@ struct PartialShortcutOptions {
 int partialShortcut(const ompl::base::SpaceInformation& si, std::vector<JointVector>& path,
                     const PartialShortcutOptions& options = PartialShortcutOptions{});
 
+/// \brief Takes out the overshoots of `path`'s interior vertices, joint by joint: where a joint at a vertex lies
+/// beyond both its neighbours' values, it is moved back to the nearer of them (or a half or a quarter of the way
+/// there) when both edges of the vertex stay valid. Each such move shortens that joint's travel on both edges, so
+/// no joint moves further. Returns how many were kept. Deterministic.
+int clampOvershoots(const ompl::base::SpaceInformation& si, std::vector<JointVector>& path);
+
 }  // namespace puma_blocks
