@@ -31,6 +31,14 @@ class ScratchDir {
 
   const std::filesystem::path& path() const { return path_; }
   std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  /// `name` in it with nothing there (what an earlier test of the process left is removed); made a folder when
+  /// `folder`, else left for the test to make.
+  std::filesystem::path fresh(const std::string& name, bool folder) const {
+    const std::filesystem::path p = path_ / name;
+    std::filesystem::remove_all(p);
+    if (folder) std::filesystem::create_directories(p);
+    return p;
+  }
 
  private:
   std::filesystem::path path_;

@@ -33,10 +33,7 @@ namespace fs = std::filesystem;
 
 std::string tempDir(const std::string& name) {
   static const testing_support::ScratchDir scratch("bench");
-  const fs::path p = scratch / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
+  return scratch.fresh(name, true).string();
 }
 
 struct Shell {

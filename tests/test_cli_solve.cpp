@@ -18,9 +18,7 @@ namespace fs = std::filesystem;
 
 std::string tempDir(const std::string& name) {
   static const testing_support::ScratchDir scratch("cli_solve");
-  const fs::path p = scratch / name;
-  fs::remove_all(p);
-  return p.string();
+  return scratch.fresh(name, false).string();  // solve --out makes it
 }
 
 // solution.json without its wall-clock fields.

@@ -42,10 +42,7 @@ std::chrono::milliseconds guard(int planner_calls) {
 
 fs::path tempDir(const std::string& name) {
   static const puma_blocks::testing_support::ScratchDir scratch("impossible");
-  const fs::path d = scratch / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return scratch.fresh(name, true);
 }
 
 std::string writeScenario(const fs::path& dir, const std::string& yaml) {
