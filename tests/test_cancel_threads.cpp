@@ -81,10 +81,15 @@ TEST(Concurrency, CancelFromAnotherThreadStopsEveryPlanner) {
   clearCancel();
 }
 
-// The re-check and the clearance measurements take a motion a thread: the same trajectory and records as one thread.
-TEST(Concurrency, ThreadedRecheckGivesTheSerialSolve) {
+// The re-check and the clearance measurements take a motion a thread: the same trajectory and records as one
+// thread, blended or stopping at every waypoint (tool lines are then timed along their inverse kinematics, which
+// the threads evaluate side by side).
+class ThreadedRecheck : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ThreadedRecheck, GivesTheSerialSolve) {
   clearCancel();
   test::Fixture f = test::load("seed-3-scattered");
+  f.options.timing.blend = GetParam();
   f.options.threads = 1;
   const TaskResult serial = solveTask(f.robot, f.scenario, f.matrix, f.options);
   ASSERT_TRUE(serial.solved) << serial.failure;
@@ -104,5 +109,8 @@ TEST(Concurrency, ThreadedRecheckGivesTheSerialSolve) {
       EXPECT_EQ(threaded.moves[m].motions[k].joint_length, serial.moves[m].motions[k].joint_length);
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Concurrency, ThreadedRecheck, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "Blended" : "Stopping"; });
 
 }  // namespace
