@@ -14,12 +14,14 @@ Usage: clutter_scenes.py [--binary build/puma-blocks] [--count 72] [--seed 1] [-
                          [--keep DIR] [-- extra solve args]
 """
 import argparse
+import atexit
 import csv
 import json
 import math
 import os
 import random
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -110,6 +112,8 @@ def main():
     scenes = [cluttered(i, rng) for i in range(args.count)] + [separate_in_seed_scene(n) for n in (9, 10)]
     work = args.keep or tempfile.mkdtemp(prefix="puma_clutter_")
     os.makedirs(work, exist_ok=True)
+    if not args.keep:  # the scenes and outputs go with the run, however it ends
+        atexit.register(shutil.rmtree, work, True)
 
     def run(scene):
         name, text, obstacles = scene
@@ -151,7 +155,8 @@ def main():
         print("\nFailures, grouped by reason (one example each):\n")
         for reason, rs in sorted(groups.items(), key=lambda kv: -len(kv[1])):
             print("- %dx %s  \n  e.g. %s: %s" % (len(rs), reason, rs[0]["scene"], rs[0]["failure"]))
-    print("\nclutter_scenes: scenes in %s" % work, file=sys.stderr)
+    if args.keep:
+        print("\nclutter_scenes: scenes in %s" % work, file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -30,10 +30,12 @@ Usage: figure4_task_time.py [--binary build/puma-blocks] [--trials 10] [--jobs 2
                             [--out figure4_task_time.csv]
 """
 import argparse
+import atexit
 import csv
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -147,6 +149,8 @@ def main():
     sizes = parse_sizes(args.sizes)
     work = args.keep or tempfile.mkdtemp(prefix="puma_fig4_")
     os.makedirs(work, exist_ok=True)
+    if not args.keep:  # the scenes and outputs go with the run, however it ends
+        atexit.register(shutil.rmtree, work, True)
     # The seed's scene where its blocks are within the gripper's reach, else the nearest one that is (seed 1).
     scenes = {}
     for arrangement in ARRANGEMENTS:
@@ -180,7 +184,8 @@ def main():
                                           "approach", "failure"])
         w.writeheader()
         w.writerows(rows)
-    print("figure4: wrote %s (%d solves; scenes in %s)" % (args.out, len(rows), work), file=sys.stderr)
+    kept = "; scenes in %s" % work if args.keep else ""
+    print("figure4: wrote %s (%d solves%s)" % (args.out, len(rows), kept), file=sys.stderr)
 
 
 if __name__ == "__main__":
