@@ -1,13 +1,10 @@
 #include "puma_blocks/bench/benchmark_runner.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -18,6 +15,7 @@
 
 #include "puma_blocks/bench/benchmark_convergence.h"
 #include "puma_blocks/common/cancellation.h"
+#include "puma_blocks/common/parallel_for.h"
 #include "puma_blocks/planning/planner_registry.h"
 #include "puma_blocks/planning/planning_setup.h"
 #include "puma_blocks/planning/seed_sequence.h"
@@ -254,38 +252,27 @@ std::vector<Experiment> runBenchmark(std::shared_ptr<const RobotModel> robot, co
   }
 
   std::vector<Experiment> results(units.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
   std::mutex report;
   std::size_t done = 0;
   // Benchmark::benchmark() silences OMPL's console and restores what it found; concurrent runs can leave the
   // wrong handler behind, so the one in place now is put back at the end.
   ompl::msg::OutputHandler* const handler = ompl::msg::getOutputHandler();
-  auto work = [&] {
-    for (std::size_t i; !failed && !cancelRequested() && (i = next++) < units.size();) {
-      try {
-        const Unit& u = units[i];
-        Experiment run = runUnit(checkers[u.query], queries[u.query], settings.planners[u.planner], u, settings);
-        // A run that saw Ctrl-C may have been cut short: its numbers are not a run's, so it is dropped.
-        if (!cancelRequested()) results[i] = std::move(run);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(report);
-        if (!failed.exchange(true)) error = std::current_exception();
-        return;
-      }
+  try {
+    parallelFor(units.size(), settings.threads, [&](std::size_t i) {
+      if (cancelRequested()) return;  // after Ctrl-C the runs not started yet are skipped
+      const Unit& u = units[i];
+      Experiment run = runUnit(checkers[u.query], queries[u.query], settings.planners[u.planner], u, settings);
+      // A run that saw Ctrl-C may have been cut short: its numbers are not a run's, so it is dropped.
+      if (!cancelRequested()) results[i] = std::move(run);
       std::lock_guard<std::mutex> lock(report);
       ++done;
       if (settings.progress) settings.progress(done, units.size());
-    }
-  };
-  const unsigned int threads = std::min<std::size_t>(settings.threads, std::max<std::size_t>(units.size(), 1));
-  std::vector<std::thread> pool;
-  for (unsigned int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+    });
+  } catch (...) {
+    ompl::msg::useOutputHandler(handler);
+    throw;
+  }
   ompl::msg::useOutputHandler(handler);
-  if (error) std::rethrow_exception(error);
 
   std::vector<Experiment> experiments;
   for (std::size_t q = 0; q < queries.size(); ++q) {
