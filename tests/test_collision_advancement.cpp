@@ -168,7 +168,9 @@ TEST(ScreenPolyline, RejectsOnlyWhatTheMotionChecksRejectAndCatchesSome) {
         exact = setup.si->satisfiesBounds(s2.get()) && setup.every_state->checkMotion(s1.get(), s2.get());
       }
       const bool screened = setup.raked->screenPolyline(polyline.data(), polyline.size());
-      if (exact) EXPECT_TRUE(screened) << "polyline " << m << " is free but was screened out";
+      if (exact) {
+        EXPECT_TRUE(screened) << "polyline " << m << " is free but was screened out";
+      }
       blocked += !exact;
       rejected += !screened;
       EXPECT_TRUE(setup.advancing->screenPolyline(polyline.data(), polyline.size())) << "no spheres, no screening";

@@ -87,6 +87,9 @@ TEST(SelfCollisionMatrix, BadFilesNameTheFileTheElementAndItsLine) {
   EXPECT_NE(errorOf(twice).find("twice"), std::string::npos) << errorOf(twice);
   const std::string xml = writeTemp("scm_xml.srdf", "<robot name=\"puma560\">\n  <disable_collisions link1=\"a\"\n");
   EXPECT_NE(errorOf(xml).find("is not valid XML"), std::string::npos) << errorOf(xml);
+  const std::string utf8 = writeTemp("scm_utf8.srdf", srdf("  <disable_collisions link1=\"link1\" link2=\"\xcf"));
+  EXPECT_NE(errorOf(utf8).find(utf8 + ": not an SRDF text file: byte 0xcf at line 3"), std::string::npos)
+      << errorOf(utf8);
   const std::string root = writeTemp("scm_root.srdf", "<?xml version=\"1.0\"?>\n<disabled/>\n");
   EXPECT_NE(errorOf(root).find("expected an SRDF"), std::string::npos) << errorOf(root);
   const std::string other = writeTemp("scm_other.srdf", "<robot name=\"panda\"/>\n");

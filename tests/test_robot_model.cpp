@@ -159,6 +159,28 @@ TEST(RobotModelRejects, MalformedXmlNamingTheFile) {
   std::remove(path.c_str());
 }
 
+// TinyXML steps over a multi-byte character by its lead byte: one just before the end (fuzzing found
+// "</" and 0xcf) made it read past the text. The text check refuses it first, by byte, line and column.
+TEST(RobotModelRejects, BrokenUtf8BeforeTheParserSeesIt) {
+  const std::string text = shippedText().substr(0, 900) + "</\xcf";
+  try {
+    RobotModel::fromUrdfString(text, "cut.urdf");
+    FAIL() << "loaded a URDF ending in half a character";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.urdf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a URDF text file: byte 0xcf at line"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(expected UTF-8 text)"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(RobotModel::fromUrdfString(shippedText() + std::string(1, '\0'), "nul.urdf"), InputError);
+  // Real UTF-8 (a comment in another language) is text and loads.
+  const std::string shipped = shippedText();
+  const std::size_t robot = shipped.find("<robot");
+  ASSERT_NE(robot, std::string::npos);
+  const std::string commented = shipped.substr(0, robot) + "<!-- Gelenkw\xc3\xbcrfel \xe2\x80\x94 -->\n" +
+                                shipped.substr(robot);
+  EXPECT_NO_THROW(RobotModel::fromUrdfString(commented, "commented.urdf"));
+}
+
 TEST(RobotModelRejects, RevoluteJointWithoutLimit) {
   const std::string text = shippedText();
   const std::string j3 = element(text, "<joint name=\"j3\"", "</joint>");

@@ -44,6 +44,7 @@ std::string linkAttribute(const TiXmlElement& e, const char* name, const std::st
 
 SelfCollisionMatrix SelfCollisionMatrix::load(const std::string& path) {
   const std::string text = readTextFile(path, "missing or unreadable self-collision matrix");
+  requireText(text, path, "an SRDF text file");
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error())

@@ -274,6 +274,7 @@ class RobotModelBuilder {
 
 RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& source) {
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(source, "", "is empty; expected URDF XML");
+  requireText(xml, source, "a URDF text file");
   urdf::ModelInterfaceSharedPtr urdf;
   std::string reason;
   {

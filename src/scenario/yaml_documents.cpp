@@ -1,6 +1,5 @@
 #include "yaml_documents.h"
 
-#include <cstdio>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -9,6 +8,7 @@
 #include <yaml-cpp/parser.h>
 
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/common/text_file.h"
 #include "yaml_reader.h"
 
 namespace puma_blocks::scenario_detail {
@@ -79,38 +79,6 @@ YamlDocumentScan scanYamlDocuments(const std::string& text) {
 
 namespace {
 
-/// YAML is text: refuse bytes no YAML file may hold (NUL, other control characters, broken UTF-8)
-/// with their position, rather than let the parser make a string of them.
-void checkIsText(const std::string& text, const std::string& source) {
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t length = 1;
-    bool ok;
-    if (c < 0x80) {
-      ok = c >= 0x20 ? c != 0x7f : (c == '\t' || c == '\n' || c == '\r');
-    } else {
-      length = c >= 0xf0 && c < 0xf5 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
-      ok = length != 0 && c < 0xf5 && i + length <= text.size();
-      for (std::size_t k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
-    }
-    if (!ok) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "0x%02x", c);
-      throw InputError(source, "", std::string("not a YAML text file: byte ") + hex + " at line " +
-                                       std::to_string(line) + ", column " + std::to_string(column) +
-                                       (c == 0 ? " (binary data?)" : " (expected UTF-8 text)"));
-    }
-    if (c == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-    i += length;
-  }
-}
-
 /// A document without a value where text stands that the parser could not place (a stray ',' or ']') is a
 /// syntax error; yaml-cpp 0.7 reports it as an empty document instead.
 void rejectStrayIndicator(const std::string& text, const std::string& source, const YAML::Mark& mark) {
@@ -125,7 +93,7 @@ void rejectStrayIndicator(const std::string& text, const std::string& source, co
 }  // namespace
 
 YAML::Node loadOneDocument(const std::string& yaml, const std::string& source, const std::string& expected) {
-  checkIsText(yaml, source);
+  requireText(yaml, source, "a YAML text file");
   try {
     const YamlDocumentScan scan = scanYamlDocuments(yaml);
     if (scan.ends_empty) rejectStrayIndicator(yaml, source, scan.empty_mark);
