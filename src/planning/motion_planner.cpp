@@ -195,6 +195,7 @@ void partiallyShortcut(const PlanningSetup& setup, const PlanOptions& options, P
   // A planner's path wanders more than a via-point path: it gets five times the partial shortcuts.
   partial.iterations = options.partial_shortcuts * (result.method == PlanResult::Method::Planner ? 5 : 1);
   partial.seed = deriveSeed(options.seed, 3);
+  bool changed = false;
   if (partialShortcut(*setup.simple->getSpaceInformation(), waypoints, partial) > 0) {
     og::PathGeometric path(setup.simple->getSpaceInformation());
     ob::ScopedState<> state(setup.simple->getStateSpace());
@@ -204,10 +205,12 @@ void partiallyShortcut(const PlanningSetup& setup, const PlanOptions& options, P
     }
     shorten(*setup.simple->getPathSimplifier(), path);
     fillStates(path, waypoints);
-    clampOvershoots(*setup.simple->getSpaceInformation(), waypoints);
-    if (pathLength(waypoints) < result.path_length)
-      setPath(result, std::move(waypoints), *setup.motion, options.interpolate);
+    changed = true;
   }
+  // A path no partial shortcut improved can still overshoot at a vertex the planner left: clamp either way.
+  if (clampOvershoots(*setup.simple->getSpaceInformation(), waypoints) > 0) changed = true;
+  if (changed && pathLength(waypoints) < result.path_length)
+    setPath(result, std::move(waypoints), *setup.motion, options.interpolate);
   result.simplify_time += secondsSince(t0);
   result.validity_checks += setup.validity->checks() - checks;
   result.motion_checks += setup.motion->motionChecks() - motions;
