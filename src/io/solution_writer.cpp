@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fixed_decimal.h"
 #include "puma_blocks/io/atomic_file.h"
 
 namespace puma_blocks {
@@ -79,9 +80,11 @@ void appendNumber(std::string& out, double v) {
 
 // [{"t": t, "q": [q1, ..., q6], "qd": [...], "qdd": [...]}, ...]. Thousands of points: built as nlohmann::json
 // objects (an allocation per node) and dumped they took ten times as long as written as text here.
-std::string pointsJson(const TaskResult& r) {
-  std::string out = "[";
-  out.reserve(r.trajectory.points.size() * 400);
+// Appended to the text before it, reserved once: a second string of a megabyte, copied in, cost as much again
+// in page faults as the formatting.
+void appendPointsJson(std::string& out, const TaskResult& r) {
+  out.reserve(out.size() + r.trajectory.points.size() * 400 + 8);
+  out += "[";
   for (std::size_t i = 0; i < r.trajectory.points.size(); ++i) {
     const TrajectoryPoint& p = r.trajectory.points[i];
     out += i ? ",{\"t\":" : "{\"t\":";
@@ -100,7 +103,6 @@ std::string pointsJson(const TaskResult& r) {
     out += '}';
   }
   out += "]";
-  return out;
 }
 
 }  // namespace
@@ -159,29 +161,31 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
       text.compare(text.size() - empty_points_end.size(), empty_points_end.size(), empty_points_end) != 0)
     throw std::logic_error("solutionJson: the trajectory's points are not where they were put");
   text.resize(text.size() - 4);  // drop "[]}}"
-  text += pointsJson(r);
+  appendPointsJson(text, r);
   text += "}}\n";
   return text;
 }
 
 std::string trajectoryCsv(const TaskResult& r) {
-  // What "%.6f,%.12f,...\n" prints, with std::to_chars (exact, like printf; several times faster).
+  // What "%.6f,%.12f,...\n" prints (exact, like printf), several times faster than printf or to_chars.
   std::string out = "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd1,qdd2,qdd3,qdd4,qdd5,qdd6\n";
   out.reserve(out.size() + r.trajectory.points.size() * 320);
-  char text[64];
-  const auto append = [&](double v, int precision) {
-    if (std::abs(v) < 5e-13) v = 0.0;  // no "-0.000000000000" for a joint at rest
-    const auto written = std::to_chars(text, text + sizeof text, v, std::chars_format::fixed, precision);
-    out.append(text, written.ptr);
-  };
+  constexpr std::size_t kColumns = 1 + 3 * kDof;
+  char row[kColumns * (detail::kFixedTextMax + 1)];
   for (const TrajectoryPoint& p : r.trajectory.points) {
-    append(p.t, 6);
+    char* end = row;
+    const auto write = [&end](double v, int precision) {
+      if (std::abs(v) < 5e-13) v = 0.0;  // no "-0.000000000000" for a joint at rest
+      end = detail::writeFixed(end, v, precision);
+    };
+    write(p.t, 6);
     for (const JointVector* v : {&p.q, &p.qd, &p.qdd})
       for (std::size_t j = 0; j < kDof; ++j) {
-        out += ',';
-        append((*v)[j], 12);
+        *end++ = ',';
+        write((*v)[j], 12);
       }
-    out += '\n';
+    *end++ = '\n';
+    out.append(row, end);
   }
   return out;
 }
