@@ -34,6 +34,7 @@ BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const Kinema
   for (std::size_t k = 0; k < segments.size(); ++k) changed[k] = static_cast<int>(k);
   SpanTimings reuse;  // each round re-times only the runs whose corners it changed
   for (;;) {
+    reuse.recycle(std::move(out.trajectory));  // the last round's samples: their memory is faulted in already
     out.trajectory = timeParameterize(segments, limits, options, reuse);
     ++out.rounds;
     out.collisions = check(out.trajectory, changed);

@@ -121,8 +121,8 @@ class TaskRun {
   MovePlan planWithMargin(const JointVector& q, const MoveSpec& spec, MoveRecord& rec);
   void record(int move_index, std::vector<PlannedMotion> motions);
   void timeAndCheck();
-  void assignTimes(const std::vector<std::pair<int, int>>& ranges);
-  std::vector<CheckFailure> checkTrajectory(std::vector<bool>& valid);
+  void assignTimes(const Trajectory& trajectory, const std::vector<std::pair<int, int>>& ranges);
+  std::vector<CheckFailure> checkTrajectory(const Trajectory& trajectory, std::vector<bool>& valid);
   void reportCheckFailure(std::size_t motion, double t, const JointVector& q);
   void measureMotions();
   void measureDurations();
@@ -435,20 +435,21 @@ void TaskRun::timeAndCheck() {
   std::vector<CheckFailure> failures;
   // Only the spans whose corners changed are checked again: the others' geometry is the same.
   std::vector<bool> motion_valid(motions_.size(), false);
-  const BlendRepair repaired = timeWithBlendRepair(
+  // Each round's trajectory is checked where it is: copied into the result it cost a page fault a 4 kB (half a
+  // megabyte a round on seed-5), more than the copy itself.
+  BlendRepair repaired = timeWithBlendRepair(
       segments, options_.limits, options_.timing, [&](const Trajectory& t, const std::vector<int>& changed) {
-        result_.trajectory = t;
-        assignTimes(ranges);
+        assignTimes(t, ranges);
         const Clock::time_point t1 = Clock::now();
         for (std::size_t i = 0; i < motions_.size(); ++i)
           if (motion_valid[i] && spanChanged(t, ranges[i], changed)) motion_valid[i] = false;
-        failures = checkTrajectory(motion_valid);
+        failures = checkTrajectory(t, motion_valid);
         check_s += secondsSince(t1);
         std::vector<double> times;
         for (const CheckFailure& f : failures) times.push_back(f.t);
         return times;
       });
-  result_.trajectory = repaired.trajectory;
+  result_.trajectory = std::move(repaired.trajectory);
   result_.blends_reduced = repaired.reduced;
   if (!failures.empty()) reportCheckFailure(failures.front().motion, failures.front().t, failures.front().q);
   // Clearances and lengths are measured along the final trajectory, and counted with the checks.
@@ -459,8 +460,7 @@ void TaskRun::timeAndCheck() {
   result_.timing.timing_s = secondsSince(t0) - check_s;
 }
 
-void TaskRun::assignTimes(const std::vector<std::pair<int, int>>& ranges) {
-  const Trajectory& trajectory = result_.trajectory;
+void TaskRun::assignTimes(const Trajectory& trajectory, const std::vector<std::pair<int, int>>& ranges) {
   result_.events.clear();
   std::map<int, std::size_t> record_index;  // next record to fill per move
   for (std::size_t i = 0; i < motions_.size(); ++i) {
@@ -498,7 +498,7 @@ void TaskRun::reportCheckFailure(std::size_t motion, double t, const JointVector
 
 // The first collision of every motion that has one (in order), empty when the trajectory is free. Motions marked
 // valid are skipped; those found free are marked.
-std::vector<CheckFailure> TaskRun::checkTrajectory(std::vector<bool>& valid) {
+std::vector<CheckFailure> TaskRun::checkTrajectory(const Trajectory& trajectory, std::vector<bool>& valid) {
   // Every motion re-checked on its own scene, along the timed trajectory: continuously where distance bounds
   // vouch for it, state by state finer than the planner checked where they cannot. The motions are independent
   // (each checker is immutable), so they are checked side by side and gathered in order.
@@ -519,8 +519,8 @@ std::vector<CheckFailure> TaskRun::checkTrajectory(std::vector<bool>& valid) {
   parallelFor(order.size(), options_.threads, [&](std::size_t o) {
     const std::size_t k = order[o];
     const PlannedMotion& m = motions_[pending[k]];
-    const auto [a, b] = sampleCover(result_.trajectory, m.record.t_start, m.record.t_end);
-    checked[k] = recheckTrajectory(*m.checker, result_.trajectory, a, b, recheck);
+    const auto [a, b] = sampleCover(trajectory, m.record.t_start, m.record.t_end);
+    checked[k] = recheckTrajectory(*m.checker, trajectory, a, b, recheck);
   });
   std::vector<CheckFailure> failures;
   for (std::size_t k = 0; k < pending.size(); ++k) {

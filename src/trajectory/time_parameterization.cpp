@@ -302,7 +302,8 @@ Trajectory timeParameterize(const std::vector<PathSegment>& segments, const Kine
     previous_end = end;
     first = last + 1;
   }
-  Trajectory out = sampleTrajectory(path, std::move(spans), options.dt);
+  Trajectory out = sampleTrajectory(path, std::move(spans), options.dt, std::move(reuse.storage_));
+  reuse.storage_.clear();  // moved from: valid but unspecified
   out.segment_times = std::move(timing.segment_times);
   out.blends = std::move(timing.blends);
   return out;

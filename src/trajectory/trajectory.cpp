@@ -46,13 +46,17 @@ TrajectoryPoint Trajectory::at(double t) const {
   return path->at(t);
 }
 
-Trajectory sampleTrajectory(std::shared_ptr<const TimedPath> path, std::vector<Trajectory::Span> spans, double dt) {
+Trajectory sampleTrajectory(std::shared_ptr<const TimedPath> path, std::vector<Trajectory::Span> spans, double dt,
+                            std::vector<TrajectoryPoint> storage) {
   requirePositive(dt, "sampleTrajectory", "dt");
   if (!path) throw InputError("sampleTrajectory", "path", "expected a timed path");
   Trajectory trajectory;
+  trajectory.points = std::move(storage);
+  trajectory.points.clear();
   trajectory.spans = std::move(spans);
   const std::vector<double> times = sampleTimes(path->duration(), trajectory.spans, dt);
-  trajectory.points.reserve(times.size());
+  // Blend repair samples again trajectories a little longer each round: some room spares it a fresh buffer.
+  if (trajectory.points.capacity() < times.size()) trajectory.points.reserve(times.size() + times.size() / 16);
   for (double t : times) trajectory.points.push_back(path->at(t));
   trajectory.path = std::move(path);
   return trajectory;

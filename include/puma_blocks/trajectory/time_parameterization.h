@@ -67,11 +67,14 @@ class SpanTimings {
   int reused() const { return reused_; }
   /// Runs the last call timed (and kept here); function segments are timed every time and counted in neither.
   int timed() const { return timed_; }
+  /// Hands back a trajectory the caller is done with: the next call samples into its memory.
+  void recycle(Trajectory&& old) { storage_ = std::move(old.points); }
 
  private:
   struct Run;
   std::vector<Run> runs_;  // by the index of the run's first segment; empty where none is kept
   int reused_ = 0, timed_ = 0;
+  std::vector<TrajectoryPoint> storage_;
   friend Trajectory timeParameterize(const std::vector<PathSegment>&, const KinematicLimits&, const TimingOptions&,
                                      SpanTimings&);
 };

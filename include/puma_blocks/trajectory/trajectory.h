@@ -56,9 +56,11 @@ struct Trajectory {
   TrajectoryPoint at(double t) const;
 };
 
-/// \brief Samples `path` at t = k dt plus the span boundaries (see Trajectory::points).
+/// \brief Samples `path` at t = k dt plus the span boundaries (see Trajectory::points), into `storage` (its
+/// contents dropped, its memory reused: a caller sampling again and again saves the page faults of fresh memory).
 /// \throws InputError if dt is not a finite number > 0 or path is null.
-Trajectory sampleTrajectory(std::shared_ptr<const TimedPath> path, std::vector<Trajectory::Span> spans, double dt);
+Trajectory sampleTrajectory(std::shared_ptr<const TimedPath> path, std::vector<Trajectory::Span> spans, double dt,
+                            std::vector<TrajectoryPoint> storage = {});
 
 /// \brief The same trajectory sampled with another period (e.g. finer, for checks or display).
 Trajectory resample(const Trajectory& trajectory, double dt);
