@@ -1,0 +1,91 @@
+// writeSolution: the two files written side by side are the texts solutionJson and trajectoryCsv make, on any
+// number of threads; a file that cannot be written is an InputError naming it, and leaves no temporary file.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "puma_blocks/common/input_error.h"
+#include "puma_blocks/io/solution_writer.h"
+#include "scratch_dir.h"
+#include "test_task_support.h"
+
+namespace puma_blocks {
+namespace {
+
+std::string readAll(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class SolutionWriter : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    fixture_ = new test::Fixture(test::load("seed-4-one-stack"));
+    result_ = new TaskResult(solveTask(fixture_->robot, fixture_->scenario, fixture_->matrix, fixture_->options));
+    ASSERT_TRUE(result_->solved) << result_->failure;
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete fixture_;
+  }
+  static void write(const std::filesystem::path& dir, unsigned threads) {
+    TaskOptions options = fixture_->options;
+    options.threads = threads;
+    writeSolution(dir.string(), *fixture_->robot, fixture_->scenario, options, *result_);
+  }
+  static test::Fixture* fixture_;
+  static TaskResult* result_;
+  testing_support::ScratchDir scratch_{"solution_writer"};
+};
+test::Fixture* SolutionWriter::fixture_ = nullptr;
+TaskResult* SolutionWriter::result_ = nullptr;
+
+TEST_F(SolutionWriter, WritesTheTextsOfSolutionJsonAndTrajectoryCsvOnAnyThreads) {
+  const std::string json = solutionJson(*fixture_->robot, fixture_->scenario, fixture_->options, *result_);
+  const std::string csv = trajectoryCsv(*result_);
+  ASSERT_GT(csv.size(), 10000u);
+  for (const unsigned threads : {1u, 2u, 0u}) {
+    const std::filesystem::path dir = scratch_.fresh("out" + std::to_string(threads), false);
+    write(dir, threads);
+    EXPECT_EQ(readAll(dir / "solution.json"), json) << threads << " threads";
+    EXPECT_EQ(readAll(dir / "trajectory.csv"), csv) << threads << " threads";
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 2);
+  }
+}
+
+TEST_F(SolutionWriter, AFileThatCannotBeWrittenIsAnErrorNamingItAndLeavesNoTemporaryFile) {
+  for (const char* blocked : {"solution.json", "trajectory.csv"}) {
+    const std::filesystem::path dir = scratch_.fresh(std::string("blocked-") + blocked, true);
+    std::filesystem::create_directories(dir / blocked / "inside");  // a folder where the file belongs
+    try {
+      write(dir, 2);
+      ADD_FAILURE() << "wrote over the folder " << blocked;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(blocked), std::string::npos) << e.what();
+    }
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+      EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+    EXPECT_TRUE(std::filesystem::is_directory(dir / blocked / "inside"));
+  }
+  // Both blocked: the error names solution.json, whichever write failed first.
+  const std::filesystem::path both = scratch_.fresh("blocked-both", true);
+  std::filesystem::create_directories(both / "solution.json" / "inside");
+  std::filesystem::create_directories(both / "trajectory.csv" / "inside");
+  for (int run = 0; run < 5; ++run) {
+    try {
+      write(both, 2);
+      ADD_FAILURE() << "wrote over both folders";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("solution.json"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace puma_blocks
