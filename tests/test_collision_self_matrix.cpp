@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include "puma_blocks/collision/self_collision_analysis.h"
@@ -46,6 +47,22 @@ TEST(SelfCollisionMatrix, ShippedFileLoadsAndNamesRealLinks) {
   EXPECT_TRUE(asSet(m).count({"base_link", "link1"}));
   EXPECT_TRUE(asSet(m).count({"base_link", "link2"}));  // always in contact
   EXPECT_FALSE(asSet(m).count({"link4", "link6"}));      // touch only with the wrist bent
+}
+
+TEST(SelfCollisionMatrix, ReadsTheSameFromTextAsFromTheFile) {
+  const SelfCollisionMatrix file = SelfCollisionMatrix::load(SelfCollisionMatrix::defaultPath());
+  std::ifstream in(SelfCollisionMatrix::defaultPath());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const SelfCollisionMatrix parsed = SelfCollisionMatrix::fromSrdfString(text, "text.srdf");
+  EXPECT_EQ(parsed.disabled, file.disabled);
+  EXPECT_EQ(parsed.robot, file.robot);
+  EXPECT_EQ(parsed.source, "text.srdf");
+  try {
+    SelfCollisionMatrix::fromSrdfString(text.substr(0, text.size() / 2), "half.srdf");
+    ADD_FAILURE() << "read half a file";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("half.srdf: is not valid XML"), std::string::npos) << e.what();
+  }
 }
 
 std::string srdf(const std::string& body) {

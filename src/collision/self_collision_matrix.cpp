@@ -43,7 +43,10 @@ std::string linkAttribute(const TiXmlElement& e, const char* name, const std::st
 }  // namespace
 
 SelfCollisionMatrix SelfCollisionMatrix::load(const std::string& path) {
-  const std::string text = readTextFile(path, "missing or unreadable self-collision matrix");
+  return fromSrdfString(readTextFile(path, "missing or unreadable self-collision matrix"), path);
+}
+
+SelfCollisionMatrix SelfCollisionMatrix::fromSrdfString(const std::string& text, const std::string& path) {
   requireText(text, path, "an SRDF text file");
   TiXmlDocument doc;
   doc.Parse(text.c_str());

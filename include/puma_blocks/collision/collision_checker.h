@@ -68,6 +68,8 @@ struct SelfCollisionMatrix {
   /// elements, reason one of Adjacent, Never, Always, Default, User; the other SRDF elements are left alone.
   /// \throws InputError naming the file, the element (`disable_collisions[3]`, with its line) and what was expected.
   static SelfCollisionMatrix load(const std::string& path);
+  /// As load(path), from the text of an SRDF; `source` names it in error messages.
+  static SelfCollisionMatrix fromSrdfString(const std::string& text, const std::string& source);
   /// As load(path), then validate(robot).
   static SelfCollisionMatrix load(const std::string& path, const RobotModel& robot);
   /// The shipped matrix for the Puma 560 (config/puma560.srdf).
