@@ -16,9 +16,12 @@ namespace ob = ompl::base;
 namespace puma_blocks {
 namespace {
 
+// Fixed arrays, not vectors: hundreds of candidates a spread, and GCC 12 warned (-Wnonnull, falsely) on assigning
+// a braced list to an empty vector.
 struct Candidate {
   double length = 0.0;
-  std::vector<JointVector> vias;  // one or two
+  std::array<JointVector, 2> vias{};
+  std::size_t count = 0;  // one or two
 };
 }  // namespace
 
@@ -55,14 +58,16 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
       if (shape < 2) {
         JointVector mid{};
         for (std::size_t j = 0; j < kDof; ++j) mid[j] = 0.5 * (from[j] + to[j]);
-        c.vias = {place(mid)};
+        c.vias[0] = place(mid);
+        c.count = 1;
       } else {
         c.vias = {place(from), place(to)};
+        c.count = 2;
       }
       JointVector previous = from;
-      for (const JointVector& v : c.vias) {
-        c.length += jointDistance(previous, v);
-        previous = v;
+      for (std::size_t i = 0; i < c.count; ++i) {
+        c.length += jointDistance(previous, c.vias[i]);
+        previous = c.vias[i];
       }
       c.length += jointDistance(previous, to);
       candidates.push_back(std::move(c));
@@ -77,34 +82,33 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
       if (screened) {
         std::array<JointVector, 4> polyline{from};
         std::size_t count = 1;
-        for (const JointVector& q : c.vias) polyline[count++] = q;
+        for (std::size_t i = 0; i < c.count; ++i) polyline[count++] = c.vias[i];
         polyline[count++] = to;
         if (!options.screen->screenPolyline(polyline.data(), count)) continue;
       }
       // The path's states: from, the vias, to. Edges are checked most-likely-to-fail first: the one between the
       // two via points (it passes the obstacle) or, with one via point, the longer; a valid edge costs the most.
-      std::vector<ob::State*> states{a};
+      std::array<ob::State*, 4> states{a};
       ob::State* vias[2] = {v, w};
       bool valid = true;
-      for (std::size_t i = 0; valid && i < c.vias.size(); ++i) {
+      for (std::size_t i = 0; valid && i < c.count; ++i) {
         fromJointVector(c.vias[i], vias[i]);
         valid = screened || si.isValid(vias[i]);  // screened via points are known valid
-        states.push_back(vias[i]);
+        states[i + 1] = vias[i];
       }
-      states.push_back(b);
+      states[c.count + 1] = b;
       if (!valid) continue;
-      std::vector<std::size_t> order;  // edge k joins states[k] and states[k + 1]
-      if (c.vias.size() == 2) {
+      std::array<std::size_t, 3> order{};  // edge k joins states[k] and states[k + 1]
+      if (c.count == 2) {
         order = {1, 0, 2};
       } else {
         const bool first_longer = jointDistance(from, c.vias[0]) > jointDistance(c.vias[0], to);
-        order = first_longer ? std::vector<std::size_t>{0, 1} : std::vector<std::size_t>{1, 0};
+        order = first_longer ? std::array<std::size_t, 3>{0, 1} : std::array<std::size_t, 3>{1, 0};
       }
-      for (std::size_t k : order)
-        if (valid) valid = si.checkMotion(states[k], states[k + 1]);
+      for (std::size_t e = 0; valid && e < c.count + 1; ++e) valid = si.checkMotion(states[order[e]], states[order[e] + 1]);
       if (valid) {
         found = std::vector<JointVector>{from};
-        found->insert(found->end(), c.vias.begin(), c.vias.end());
+        found->insert(found->end(), c.vias.begin(), c.vias.begin() + static_cast<std::ptrdiff_t>(c.count));
         found->push_back(to);
         break;
       }
