@@ -435,8 +435,8 @@ void TaskRun::timeAndCheck() {
   std::vector<CheckFailure> failures;
   // Only the spans whose corners changed are checked again: the others' geometry is the same.
   std::vector<bool> motion_valid(motions_.size(), false);
-  // Each round's trajectory is checked where it is: copied into the result it cost a page fault a 4 kB (half a
-  // megabyte a round on seed-5), more than the copy itself.
+  // Each round's trajectory is checked where it is, not copied into the result first (half a megabyte a round on
+  // seed-5); the last round's is moved there.
   BlendRepair repaired = timeWithBlendRepair(
       segments, options_.limits, options_.timing, [&](const Trajectory& t, const std::vector<int>& changed) {
         assignTimes(t, ranges);
