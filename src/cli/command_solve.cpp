@@ -77,6 +77,10 @@ void printSummary(const TaskResult& r, const TaskOptions& o) {
               r.min_clearance * 1e3, o.margin * 1e3);
   std::printf("lower bound with the straight zones at the grasps and releases %.2f s (%.2fx)\n", r.zone_bound_s,
               ratio(r.duration_s, r.zone_bound_s));
+  if (r.arm_search.solves > 0)
+    std::printf("arm search: %d solves, %d arm change%s kept, motion %.2f s -> %.2f s (%+.1f %%)\n", r.arm_search.solves,
+                r.arm_search.changes, r.arm_search.changes == 1 ? "" : "s", r.arm_search.initial_duration_s,
+                r.duration_s, 100.0 * (r.duration_s / r.arm_search.initial_duration_s - 1.0));
   std::printf("planning time %.1f ms (grasps %.1f ms)\n", r.timing.planning_s * 1e3, r.timing.grasps_s * 1e3);
   std::printf("wall time %.1f ms: strategy %.2f, grasps %.1f (scenes %.1f, IK %.1f, straight segments %.1f), "
               "planning %.1f, timing %.1f, re-check %.1f (%llu bounds, %llu states, %d blends reduced)\n",
@@ -155,6 +159,9 @@ int runSolve(const std::vector<std::string>& args) {
       ("planner-only", "plan every transfer with the planner (no straight-motion or via-point try first)")
       ("compare-arms", "also plan each move with the other arm (shoulder, elbow) at the pick and the place, and "
                        "keep the faster transfers (shorter motion on most scenes with the wall, 1.5-2x the planning)")
+      ("arm-search", po::value<int>()->default_value(0),
+       "after solving, spend up to N more solves changing the arm (shoulder, elbow) of one pick or place at a "
+       "time, keeping the change that shortens the motion most; 0: none")
       ("strict-margin", "a move that cannot keep the margin fails (default: it keeps half, then none, and says so)")
       ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
       ("threads", po::value<long>()->default_value(0),
@@ -169,7 +176,7 @@ int runSolve(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "solve",
                      "SCENARIO [--strategy optimal|seed|table|seed-rule] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--task-time-limit S] [--top-down-only] [--planner-only] [--compare-arms] [--timing blend|stop] [--max-deviation R] [--margin M] "
+                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--task-time-limit S] [--top-down-only] [--planner-only] [--compare-arms] [--arm-search N] [--timing blend|stop] [--max-deviation R] [--margin M] "
                      "[--strict-margin] [--sample-period S] "
                      "[--out DIR] [--html FILE.html] [--quiet]",
                      "Builds the scenario's goal tower: decides the moves, plans every motion, times the trajectory and\n"
@@ -193,6 +200,9 @@ int runSolve(const std::vector<std::string>& args) {
   if (!(std::isfinite(task.task_time_limit) && task.task_time_limit >= 0.0))
     throw UsageError("--task-time-limit: expected seconds >= 0, got " + std::to_string(task.task_time_limit));
   task.compare_arms = vm.count("compare-arms") > 0;
+  task.arm_search = vm["arm-search"].as<int>();
+  if (task.arm_search < 0 || task.arm_search > 100000)
+    throw UsageError("--arm-search: expected a number of solves from 0 to 100000, got " + std::to_string(task.arm_search));
   if (!(std::isfinite(task.margin) && task.margin >= 0.0))
     throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));
   const long threads = vm["threads"].as<long>();

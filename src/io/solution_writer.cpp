@@ -12,6 +12,7 @@
 #include "fixed_decimal.h"
 #include "puma_blocks/common/parallel_for.h"
 #include "puma_blocks/io/atomic_file.h"
+#include "puma_blocks/model/inverse_kinematics.h"
 
 namespace puma_blocks {
 
@@ -38,14 +39,16 @@ Json movesJson(const TaskResult& r) {
   for (const MoveRecord& m : r.moves) {
     Json motions = Json::array();
     for (const MotionRecord& x : m.motions) motions.push_back(motionJson(x));
-    moves.push_back({{"index", m.index}, {"block", m.block}, {"from", point(m.from)}, {"to", point(m.to)},
+    Json move = {{"index", m.index}, {"block", m.block}, {"from", point(m.from)}, {"to", point(m.to)},
                      {"onto", m.onto}, {"grasp", m.grasp}, {"t_start", m.t_start}, {"t_end", m.t_end},
                      {"planning_time_s", m.planning_time_s}, {"path_length", m.path_length},
                      {"duration_s", m.duration_s}, {"lower_bound_s", m.bound_s}, {"margin_m", m.margin},
                      {"ratio", m.bound_s > 0.0 ? m.duration_s / m.bound_s : 0.0},
                      {"zone_bound_s", m.zone_bound_s},
                      {"zone_ratio", m.zone_bound_s > 0.0 ? m.duration_s / m.zone_bound_s : 0.0},
-                     {"motions", motions}});
+                     {"motions", motions}};
+    if (m.arms.pick >= 0) move["arms"] = {{"pick", armName(m.arms.pick)}, {"place", armName(m.arms.place)}};
+    moves.push_back(std::move(move));
   }
   return moves;
 }
@@ -129,6 +132,10 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
     j["attempts"] = attempts;
   }
   if (!r.strategy_rule.empty()) j["strategy_rule"] = r.strategy_rule;
+  if (r.arm_search.solves > 0)
+    j["arm_search"] = {{"solves", r.arm_search.solves},
+                       {"changes", r.arm_search.changes},
+                       {"initial_duration_s", r.arm_search.initial_duration_s}};
   j["planner"] = options.plan.planner;
   j["seed"] = options.plan.seed;
   j["lower_bound"] = r.lower_bound;

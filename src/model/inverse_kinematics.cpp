@@ -23,6 +23,11 @@
 
 namespace puma_blocks {
 
+std::string armName(int arm) {
+  if (arm < 0 || arm > 3) return "";
+  return std::string(arm & 1 ? "right" : "left") + (arm & 2 ? "-down" : "-up");
+}
+
 std::string IkBranch::name() const {
   std::string s = right_shoulder ? "right" : "left";
   s += elbow_down ? "-down" : "-up";

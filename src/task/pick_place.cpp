@@ -197,21 +197,30 @@ class GraspSearch {
   /// The first free grasp, in the candidates' order, whose arm (shoulder and elbow) differs from `than`'s, or null:
   /// the nearest grasps are all one arm, turned about the block, and another arm may go round the wall faster.
   const CheckedGrasp* otherArm(const CheckedGrasp& than) {
-    const Clock::time_point t0 = Clock::now();
     const int arm = armOf(than.grasp);
-    const CheckedGrasp* found = nullptr;
-    for (const Grasp& g : candidates_) {
-      if (armOf(g) == arm) continue;
-      if (std::optional<GraspLines> lines = checkedLines(g)) {
-        other_.push_back(CheckedGrasp{g, std::move(*lines)});
-        found = &other_.back();
-        break;
-      }
-    }
-    times_.tool_lines_s += secondsSince(t0);
-    times_.grasps_s += secondsSince(t0);
-    return found;
+    return firstFree([arm](const Grasp& g) { return armOf(g) != arm; });
   }
+
+  /// The first free grasp, in the candidates' order, of arm `arm` (IkBranch::index() & 3), or null.
+  const CheckedGrasp* withArm(int arm) {
+    return firstFree([arm](const Grasp& g) { return armOf(g) == arm; });
+  }
+
+  /// The i-th grasp to try: first the first free grasp of arm `arm` (IkBranch::index() & 3) where it is given (>= 0)
+  /// and there is one, then the free grasps in the candidates' order (at()), that one left out.
+  const CheckedGrasp* inTurn(std::size_t i, int arm) {
+    if (arm >= 0 && !lead_searched_) {
+      lead_ = withArm(arm);
+      lead_searched_ = true;
+    }
+    if (!lead_) return at(i);
+    if (i == 0) return lead_;
+    for (std::size_t j = 0, n = 0; const CheckedGrasp* g = at(j); ++j)
+      if (g->grasp.q_above != lead_->grasp.q_above && ++n == i) return g;
+    return nullptr;
+  }
+
+  static int armOf(const Grasp& g) { return g.branch.index() & 3; }
 
   /// Whether inverse kinematics found any pose at all: a failure then says the spot is blocked, not out of reach.
   bool reachable() const { return !candidates_.empty(); }
@@ -231,6 +240,24 @@ class GraspSearch {
   }
 
  private:
+  // otherArm's and withArm's search; what it finds is kept apart from at()'s, whose order it must not change.
+  template <class Wanted>
+  const CheckedGrasp* firstFree(Wanted wanted) {
+    const Clock::time_point t0 = Clock::now();
+    const CheckedGrasp* found = nullptr;
+    for (const Grasp& g : candidates_) {
+      if (!wanted(g)) continue;
+      if (std::optional<GraspLines> lines = checkedLines(g)) {
+        other_.push_back(CheckedGrasp{g, std::move(*lines)});
+        found = &other_.back();
+        break;
+      }
+    }
+    times_.tool_lines_s += secondsSince(t0);
+    times_.grasps_s += secondsSince(t0);
+    return found;
+  }
+
   std::optional<GraspLines> checkedLines(const Grasp& g) {
     const double step = c_.options->plan.max_step;
     if (!approach_.isValid(g.q_above)) return rejected(rejected_.approach);
@@ -257,10 +284,10 @@ class GraspSearch {
   std::vector<Grasp> candidates_;
   std::size_t next_ = 0;
   std::deque<CheckedGrasp> found_;  // a deque: at() hands out pointers that later calls must not move
-  std::deque<CheckedGrasp> other_;  // otherArm's, likewise
+  std::deque<CheckedGrasp> other_;  // otherArm's and withArm's, likewise
+  const CheckedGrasp* lead_ = nullptr;  // inTurn's first, of the arm asked for
+  bool lead_searched_ = false;
   Rejections rejected_;
-
-  static int armOf(const Grasp& g) { return g.branch.index() & 3; }
 };
 
 // Why no candidate served: "every inverse-kinematics solution collides" when all collided, else how many were
@@ -436,8 +463,11 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
   plan.scenes_s = secondsSince(t0);
   plan.grasps_s = plan.scenes_s;  // the grasp searches below add theirs, including grasps checked later
 
+  const MoveArms arms = static_cast<std::size_t>(move.index) < c.options->arms.size()
+                             ? c.options->arms[static_cast<std::size_t>(move.index)]
+                             : MoveArms{};
   GraspSearch picks(c, kind, GraspUse::Pick, from, q, *free_planning, *descend_scene, *lift_scene, *carry_planning, plan);
-  const CheckedGrasp* first_pick = picks.at(0);
+  const CheckedGrasp* first_pick = picks.inTurn(0, arms.pick);
   std::optional<GraspSearch> places;
   std::shared_ptr<const CollisionChecker> after_planning;
   if (first_pick) {
@@ -445,7 +475,7 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
     places.emplace(c, kind, GraspUse::Place, move.to, first_pick->grasp.q_above, *carry_planning, *lower_scene,
                    *retreat_scene, *after_planning, plan);
   }
-  const CheckedGrasp* first_place = places ? places->at(0) : nullptr;
+  const CheckedGrasp* first_place = places ? places->inTurn(0, arms.place) : nullptr;
   if (!first_pick || !first_place) {
     const bool pick = !first_pick;
     const std::string what = pick ? "grasp of '" + name + "' at " + formatPoint(from)
@@ -465,7 +495,7 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
   }
 
   std::string last_failure;
-  for (std::size_t i = 0; const CheckedGrasp* next_pick = picks.at(i); ++i) {
+  for (std::size_t i = 0; const CheckedGrasp* next_pick = picks.inTurn(i, arms.pick); ++i) {
     const CheckedGrasp& pick = *next_pick;
     bool ok = false;
     PlannedMotion to_pick =
@@ -477,7 +507,7 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
       plan.motions = {to_pick};
       continue;
     }
-    for (std::size_t k = 0; const CheckedGrasp* next_place = places->at(k); ++k) {
+    for (std::size_t k = 0; const CheckedGrasp* next_place = places->inTurn(k, arms.place); ++k) {
       const CheckedGrasp& place = *next_place;
       PlannedMotion carry = planTransfer(c, held, pick.lines.departure(), place.grasp.q_above, MotionKind::TransferToPlace,
                                          move.index, ok, {});
@@ -490,13 +520,14 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
         continue;
       }
       ArmChoice best{&pick, std::move(to_pick), &place, std::move(carry), 0.0};
-      if (c.options->compare_arms) best = fasterArms(c, world, held, q, std::move(best), picks, *places, move, pick_zone, plan);
+      if (c.options->compare_arms && arms == MoveArms{}) best = fasterArms(c, world, held, q, std::move(best), picks, *places, move, pick_zone, plan);
       plan.motions = {std::move(best.to_pick),
                       toolMotion(c.robot, best.pick->lines.in, descend_scene, MotionKind::Descend, move.index, *c.options),
                       toolMotion(c.robot, best.pick->lines.out, lift_scene, MotionKind::Lift, move.index, *c.options),
                       std::move(best.carry),
                       toolMotion(c.robot, best.place->lines.in, lower_scene, MotionKind::Lower, move.index, *c.options),
                       toolMotion(c.robot, best.place->lines.out, retreat_scene, MotionKind::Retreat, move.index, *c.options)};
+      plan.arms = {GraspSearch::armOf(best.pick->grasp), GraspSearch::armOf(best.place->grasp)};
       plan.q_end = best.place->lines.departure();
       plan.grasp = kind;
       plan.ok = true;

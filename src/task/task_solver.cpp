@@ -12,6 +12,7 @@
 #include "puma_blocks/common/input_error.h"
 #include "puma_blocks/common/parallel_for.h"
 #include "puma_blocks/model/forward_kinematics.h"
+#include "puma_blocks/task/arm_search.h"
 #include "puma_blocks/task/grasp_candidates.h"
 #include "puma_blocks/task/blend_repair.h"
 #include "puma_blocks/task/blocks_problem.h"
@@ -272,6 +273,7 @@ bool TaskRun::executeMoves(const Plan& plan, BlocksState state, JointVector& q, 
       if (mp.ok) {
         rec.to = to;
         rec.grasp = toString(mp.grasp);
+        rec.arms = mp.arms;
         break;
       }
       if (tried == 1) first_failure = mp.failure;
@@ -709,11 +711,11 @@ std::vector<std::pair<std::string, TaskOptions>> alternatives(const TaskOptions&
   return out;
 }
 
-}  // namespace
-
-TaskResult solveTask(std::shared_ptr<const RobotModel> robot, const Scenario& scenario,
-                     const SelfCollisionMatrix& self_collision, const TaskOptions& options) {
-  const Clock::time_point t0 = Clock::now();
+// The task as asked, then the recovery's alternatives; `solved_with` becomes the options of the try kept.
+TaskResult solveWithRecovery(const std::shared_ptr<const RobotModel>& robot, const Scenario& scenario,
+                             const SelfCollisionMatrix& self_collision, const TaskOptions& options,
+                             TaskOptions& solved_with, Clock::time_point t0) {
+  solved_with = options;
   TaskResult first = TaskRun(robot, scenario, self_collision, options).run();
   first.attempts.push_back(attemptOf("as asked", options, first, secondsSince(t0)));
   // Only a move that geometry refused is worth another try: not a strategy without a plan, nor an interruption.
@@ -726,12 +728,24 @@ TaskResult solveTask(std::shared_ptr<const RobotModel> robot, const Scenario& sc
     first.attempts.push_back(attemptOf(what, alternative, r, secondsSince(ta)));
     if (r.solved) {
       r.attempts = std::move(first.attempts);
-      r.timing.total_s = secondsSince(t0);
+      solved_with = alternative;
       return r;
     }
   }
-  first.timing.total_s = secondsSince(t0);
   return first;
+}
+
+}  // namespace
+
+TaskResult solveTask(std::shared_ptr<const RobotModel> robot, const Scenario& scenario,
+                     const SelfCollisionMatrix& self_collision, const TaskOptions& options) {
+  const Clock::time_point t0 = Clock::now();
+  TaskOptions solved_with;
+  TaskResult r = solveWithRecovery(robot, scenario, self_collision, options, solved_with, t0);
+  if (r.solved && options.arm_search > 0 && !cancelRequested())
+    r = searchArms(robot, scenario, self_collision, solved_with, std::move(r));
+  r.timing.total_s = secondsSince(t0);
+  return r;
 }
 
 }  // namespace puma_blocks

@@ -29,6 +29,10 @@ struct IkBranch {
   int index() const { return (right_shoulder ? 1 : 0) | (elbow_down ? 2 : 0) | (wrist_flip ? 4 : 0); }
 };
 
+/// \brief The arm of IkBranch::index() & 3 (the shoulder and the elbow, the wrist left out): "left-up",
+/// "right-up", "left-down" or "right-down"; "" outside 0..3.
+std::string armName(int arm);
+
 /// \brief One solution: the branch and the joint vector (inside the joint limits).
 struct IkSolution {
   IkBranch branch;

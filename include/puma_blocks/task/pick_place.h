@@ -64,6 +64,7 @@ struct MovePlan {
   /// On failure: the block has no grasp where it stands, so no other landing for it can help.
   bool no_grasp = false;
   GraspKind grasp = GraspKind::TopDown;  ///< how the block was held (at the pick and the place alike)
+  MoveArms arms;  ///< the arms (IkBranch::index() & 3) of the pick and place grasps kept
   std::vector<PlannedMotion> motions;  ///< on failure: those planned before the failing one, plus the failed one
   JointVector q_end{};
   double grasps_s = 0.0, planning_s = 0.0;

@@ -31,6 +31,17 @@ inline TimingOptions taskTiming() {
 /// each side of the tool point, the wrist 4.5 cm).
 inline constexpr double kRoomySpot = 0.15;
 
+/// \brief The arms a move's pick and place grasps are taken with: IkBranch::index() & 3 (bit 0 the right shoulder,
+/// bit 1 the elbow down), or -1 for the nearest free grasp's, whatever its arm.
+struct MoveArms {
+  int pick = -1;   ///< the pick's arm
+  int place = -1;  ///< the place's arm
+  /// Both the same.
+  bool operator==(const MoveArms& o) const { return pick == o.pick && place == o.place; }
+  /// Either differs.
+  bool operator!=(const MoveArms& o) const { return !(*this == o); }
+};
+
 /// \brief Settings of a task solve. Plain struct with defaults.
 struct TaskOptions {
   std::string strategy = "optimal";  ///< one of strategyNames(): "optimal", "seed", "table", "seed-rule"
@@ -48,6 +59,13 @@ struct TaskOptions {
   /// are one arm turned about the block; round the wall the other arm is often faster. Off by default: the choice
   /// is per move, and on the seed's five-block scene it costs later moves more than it saves (benchmarks/README.md).
   bool compare_arms = false;
+  /// Per move, by its index (moves that clear a neighbour first included): the arm its pick and its place are taken
+  /// with, where a free grasp of that arm exists; else, and for moves beyond the list, the nearest grasps. The arm
+  /// search sets it; a move with an arm given here is not compared (compare_arms).
+  std::vector<MoveArms> arms;
+  /// Whole solves the arm search may spend after the task is solved (0: none): it changes the arm of one pick or
+  /// place at a time and keeps the change where the executed motion is shorter (searchArms in task/arm_search.h).
+  int arm_search = 0;
   bool return_home = true;           ///< end with a transfer back to the start configuration
   KinematicLimits limits;            ///< joint velocity / acceleration limits for timing
   TimingOptions timing = taskTiming();  ///< sampling period, blending

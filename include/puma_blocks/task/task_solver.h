@@ -26,6 +26,7 @@ struct MoveRecord {
   Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();  ///< block centre, world
   std::string onto;  ///< "table", "tower", or the name of the block it is put on
   std::string grasp = "top-down";  ///< how the block was held: "top-down", "side" or "angled" (toString(GraspKind))
+  MoveArms arms;  ///< the arms (IkBranch::index() & 3) its pick and place grasps were taken with
   std::vector<MotionRecord> motions;
   double t_start = 0.0, t_end = 0.0;
   double planning_time_s = 0.0;  ///< sum over its transfers
@@ -68,6 +69,13 @@ struct TaskAttempt {
   double seconds = 0.0;  ///< wall time of the try
 };
 
+/// \brief What the arm search did (TaskOptions::arm_search, searchArms).
+struct ArmSearchReport {
+  int solves = 0;                   ///< whole solves it ran
+  int changes = 0;                  ///< arm changes it kept
+  double initial_duration_s = 0.0;  ///< s: the motion before it
+};
+
 /// \brief Outcome of a solve. A failure is a value: which move, why, and everything planned before it.
 struct TaskResult {
   bool solved = false;
@@ -99,6 +107,7 @@ struct TaskResult {
   /// Every try, the first as asked: one entry when it solved or no recovery was tried. Solved by a later one, the
   /// result is that one's and its extra moves (beyond lower_bound) are what the geometry forced.
   std::vector<TaskAttempt> attempts;
+  ArmSearchReport arm_search;  ///< solves 0: no arm search ran
   TaskTiming timing;  ///< of the try kept; total_s is the whole solve, every try included
 };
 

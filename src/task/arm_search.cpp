@@ -1,0 +1,90 @@
+#include "puma_blocks/task/arm_search.h"
+
+#include <algorithm>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "puma_blocks/common/cancellation.h"
+#include "puma_blocks/common/parallel_for.h"
+
+namespace puma_blocks {
+
+namespace {
+
+/// IkBranch::index() & 3: the shoulder and the elbow.
+constexpr int kArms = 4;
+
+std::vector<MoveArms> armsOf(const TaskResult& r) {
+  std::vector<MoveArms> arms;
+  for (const MoveRecord& m : r.moves) arms.push_back(m.arms);
+  return arms;
+}
+
+// Every single change of `arms`: another arm at one pick or one place, move by move.
+std::vector<std::vector<MoveArms>> neighbours(const std::vector<MoveArms>& arms) {
+  std::vector<std::vector<MoveArms>> out;
+  for (std::size_t k = 0; k < arms.size(); ++k) {
+    for (int side = 0; side < 2; ++side) {
+      for (int arm = 0; arm < kArms; ++arm) {
+        std::vector<MoveArms> changed = arms;
+        int& slot = side == 0 ? changed[k].pick : changed[k].place;
+        if (slot == arm) continue;
+        slot = arm;
+        out.push_back(std::move(changed));
+      }
+    }
+  }
+  return out;
+}
+
+// The solve of one try: no recovery (the moves are those that solved), no progress lines, and one thread, for the
+// tries themselves run side by side (a solve's answer is the same with any number).
+TaskOptions tryOptions(const TaskOptions& solved_with, const std::vector<MoveArms>& arms) {
+  TaskOptions o = solved_with;
+  o.arms = arms;
+  o.arm_search = 0;
+  o.task_time_limit = 0.0;
+  o.progress = nullptr;
+  o.threads = 1;
+  return o;
+}
+
+}  // namespace
+
+TaskResult searchArms(const std::shared_ptr<const RobotModel>& robot, const Scenario& scenario,
+                      const SelfCollisionMatrix& self_collision, const TaskOptions& solved_with, TaskResult solved) {
+  TaskResult best = std::move(solved);
+  ArmSearchReport report;
+  report.initial_duration_s = best.duration_s;
+  int budget = solved_with.arm_search;
+  while (budget > 0 && !cancelRequested()) {
+    std::vector<std::vector<MoveArms>> tries = neighbours(armsOf(best));
+    if (tries.size() > static_cast<std::size_t>(budget)) tries.resize(static_cast<std::size_t>(budget));
+    if (tries.empty()) break;
+    // The best try so far by (duration, index): the same winner whatever order the threads finish in.
+    std::mutex mutex;
+    std::optional<TaskResult> winner;
+    std::size_t winner_index = 0;
+    parallelFor(tries.size(), solved_with.threads, [&](std::size_t i) {
+      TaskResult r = solveTask(robot, scenario, self_collision, tryOptions(solved_with, tries[i]));
+      if (!r.solved) return;
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!winner || r.duration_s < winner->duration_s || (r.duration_s == winner->duration_s && i < winner_index)) {
+        winner = std::move(r);
+        winner_index = i;
+      }
+    });
+    budget -= static_cast<int>(tries.size());
+    report.solves += static_cast<int>(tries.size());
+    // The tolerance keeps a change that gains nothing measurable from counting as one.
+    if (!winner || !(winner->duration_s < best.duration_s - 1e-6) || cancelRequested()) break;
+    winner->attempts = std::move(best.attempts);
+    best = std::move(*winner);
+    ++report.changes;
+  }
+  best.arm_search = report;
+  return best;
+}
+
+}  // namespace puma_blocks

@@ -1,0 +1,95 @@
+// The arms of the picks and places: an arm asked for is the arm used, and the arm search (changing one at a time,
+// keeping what shortens the motion) shortens the motion beside the wall, stays sound, is written out, and gives
+// the same trajectory with any number of threads.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "puma_blocks/io/solution_writer.h"
+#include "puma_blocks/model/inverse_kinematics.h"
+#include "test_task_support.h"
+
+namespace puma_blocks {
+namespace {
+
+using test::Fixture;
+using test::load;
+
+TEST(MoveArms, AnArmAskedForIsTheArmUsedWhereItHasAFreeGrasp) {
+  Fixture f = load("seed-4-one-stack");
+  const TaskResult nearest = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(nearest.solved) << nearest.failure;
+  const MoveArms first = nearest.moves.front().arms;
+  ASSERT_GE(first.pick, 0);
+  ASSERT_GE(first.place, 0);
+  // Every other arm at the first pick: the ones with a free grasp are used, the others fall back to the nearest.
+  int used = 0;
+  for (int arm = 0; arm < 4; ++arm) {
+    if (arm == first.pick) continue;
+    f.options.arms = {MoveArms{arm, -1}};
+    const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
+    ASSERT_TRUE(r.solved) << armName(arm) << ": " << r.failure;
+    EXPECT_TRUE(r.moves.front().arms.pick == arm || r.moves.front().arms.pick == first.pick) << armName(arm);
+    used += r.moves.front().arms.pick == arm;
+    test::expectTrajectorySound(f, r);
+  }
+  EXPECT_GE(used, 1) << "a block on the open table has a grasp of more than one arm";
+}
+
+// Beside the wall the nearest grasps' arm is not the fastest on several moves (measured on seed 1: 69.8 s -> 64.6 s
+// with 80 solves, -7.4 %).
+TEST(ArmSearch, ShortensTheMotionBesideTheWallAndStaysSound) {
+  Fixture f = load("near-wall");
+  const TaskResult plain = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(plain.solved) << plain.failure;
+  EXPECT_EQ(plain.arm_search.solves, 0);
+  f.options.arm_search = 80;
+  const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(r.solved) << r.failure;
+  test::expectTrajectorySound(f, r);
+  EXPECT_EQ(r.moves.size(), plain.moves.size());
+  EXPECT_LE(r.arm_search.solves, 80);
+  EXPECT_GE(r.arm_search.changes, 1);
+  EXPECT_DOUBLE_EQ(r.arm_search.initial_duration_s, plain.duration_s);
+  EXPECT_LT(r.duration_s, 0.97 * plain.duration_s);
+  EXPECT_NEAR(r.trajectory.duration(), r.duration_s, 1e-9);
+
+  const nlohmann::json j = nlohmann::json::parse(solutionJson(*f.robot, f.scenario, f.options, r));
+  EXPECT_EQ(j.at("arm_search").at("solves").get<int>(), r.arm_search.solves);
+  EXPECT_EQ(j.at("arm_search").at("changes").get<int>(), r.arm_search.changes);
+  EXPECT_DOUBLE_EQ(j.at("arm_search").at("initial_duration_s").get<double>(), plain.duration_s);
+  for (std::size_t k = 0; k < r.moves.size(); ++k) {
+    EXPECT_EQ(j.at("moves").at(k).at("arms").at("pick").get<std::string>(), armName(r.moves[k].arms.pick));
+    EXPECT_EQ(j.at("moves").at(k).at("arms").at("place").get<std::string>(), armName(r.moves[k].arms.place));
+  }
+}
+
+TEST(ArmSearch, TheSameTrajectoryWithAnyNumberOfThreads) {
+  Fixture f = load("seed-4-one-stack");
+  f.options.arm_search = 30;
+  f.options.threads = 1;
+  const TaskResult one = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  f.options.threads = 2;
+  const TaskResult two = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(one.solved && two.solved) << one.failure << two.failure;
+  EXPECT_EQ(one.arm_search.solves, two.arm_search.solves);
+  EXPECT_EQ(one.arm_search.changes, two.arm_search.changes);
+  ASSERT_EQ(one.trajectory.points.size(), two.trajectory.points.size());
+  for (std::size_t i = 0; i < one.trajectory.points.size(); ++i) {
+    ASSERT_EQ(one.trajectory.points[i].t, two.trajectory.points[i].t) << i;
+    ASSERT_EQ(one.trajectory.points[i].q, two.trajectory.points[i].q) << i;
+  }
+}
+
+TEST(ArmSearch, NoneWithoutABudget) {
+  Fixture f = load("seed-3-scattered");
+  const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(r.solved) << r.failure;
+  EXPECT_EQ(r.arm_search.solves, 0);
+  const nlohmann::json j = nlohmann::json::parse(solutionJson(*f.robot, f.scenario, f.options, r));
+  EXPECT_FALSE(j.contains("arm_search"));
+  EXPECT_TRUE(j.at("moves").at(0).contains("arms"));
+}
+
+}  // namespace
+}  // namespace puma_blocks
