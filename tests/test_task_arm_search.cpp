@@ -36,8 +36,8 @@ TEST(MoveArms, AnArmAskedForIsTheArmUsedWhereItHasAFreeGrasp) {
   EXPECT_GE(used, 1) << "a block on the open table has a grasp of more than one arm";
 }
 
-// Beside the wall the nearest grasps' arm is not the fastest on several moves (measured on seed 1: 69.8 s -> 64.6 s
-// with 80 solves, -7.4 %).
+// Beside the wall the nearest grasps' arm is not the fastest on several moves (measured on seed 1: 69.8 s -> 60.3 s
+// with 80 solves, 5 changes, -13.6 %).
 TEST(ArmSearch, ShortensTheMotionBesideTheWallAndStaysSound) {
   Fixture f = load("near-wall");
   const TaskResult plain = solveTask(f.robot, f.scenario, f.matrix, f.options);
@@ -51,7 +51,7 @@ TEST(ArmSearch, ShortensTheMotionBesideTheWallAndStaysSound) {
   EXPECT_LE(r.arm_search.solves, 80);
   EXPECT_GE(r.arm_search.changes, 1);
   EXPECT_DOUBLE_EQ(r.arm_search.initial_duration_s, plain.duration_s);
-  EXPECT_LT(r.duration_s, 0.97 * plain.duration_s);
+  EXPECT_LT(r.duration_s, 0.92 * plain.duration_s);
   EXPECT_NEAR(r.trajectory.duration(), r.duration_s, 1e-9);
 
   const nlohmann::json j = nlohmann::json::parse(solutionJson(*f.robot, f.scenario, f.options, r));
@@ -73,6 +73,7 @@ TEST(ArmSearch, TheSameTrajectoryWithAnyNumberOfThreads) {
   const TaskResult two = solveTask(f.robot, f.scenario, f.matrix, f.options);
   ASSERT_TRUE(one.solved && two.solved) << one.failure << two.failure;
   EXPECT_EQ(one.arm_search.solves, two.arm_search.solves);
+  EXPECT_GE(one.arm_search.changes, 1) << "measured: 2 changes, 43.5 s -> 40.9 s";
   EXPECT_EQ(one.arm_search.changes, two.arm_search.changes);
   ASSERT_EQ(one.trajectory.points.size(), two.trajectory.points.size());
   for (std::size_t i = 0; i < one.trajectory.points.size(); ++i) {

@@ -160,8 +160,8 @@ int runSolve(const std::vector<std::string>& args) {
       ("compare-arms", "also plan each move with the other arm (shoulder, elbow) at the pick and the place, and "
                        "keep the faster transfers (shorter motion on most scenes with the wall, 1.5-2x the planning)")
       ("arm-search", po::value<int>()->default_value(0),
-       "after solving, spend up to N more solves changing the arm (shoulder, elbow) of one pick or place at a "
-       "time, keeping the change that shortens the motion most; 0: none")
+       "after solving, spend up to N more solves changing the arm (shoulder, elbow) of a pick or a place, "
+       "keeping each change that shortens the motion (200 is enough for the shipped scenes); 0: none")
       ("strict-margin", "a move that cannot keep the margin fails (default: it keeps half, then none, and says so)")
       ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
       ("threads", po::value<long>()->default_value(0),

@@ -15,6 +15,9 @@ namespace {
 /// IkBranch::index() & 3: the shoulder and the elbow.
 constexpr int kArms = 4;
 
+/// Changes tried side by side: a fixed number, so that the search takes the same steps on any number of threads.
+constexpr std::size_t kChunk = 8;
+
 std::vector<MoveArms> armsOf(const TaskResult& r) {
   std::vector<MoveArms> arms;
   for (const MoveRecord& m : r.moves) arms.push_back(m.arms);
@@ -31,6 +34,23 @@ std::vector<std::vector<MoveArms>> neighbours(const std::vector<MoveArms>& arms)
         int& slot = side == 0 ? changed[k].pick : changed[k].place;
         if (slot == arm) continue;
         slot = arm;
+        out.push_back(std::move(changed));
+      }
+    }
+  }
+  // Two at once: a move's pick and place, and a place and the next move's pick, both to one arm (the transfer
+  // between them is the one an arm change pays for).
+  for (std::size_t k = 0; k < arms.size(); ++k) {
+    for (int arm = 0; arm < kArms; ++arm) {
+      if (arms[k].pick != arm && arms[k].place != arm) {
+        std::vector<MoveArms> changed = arms;
+        changed[k] = MoveArms{arm, arm};
+        out.push_back(std::move(changed));
+      }
+      if (k + 1 < arms.size() && arms[k].place != arm && arms[k + 1].pick != arm) {
+        std::vector<MoveArms> changed = arms;
+        changed[k].place = arm;
+        changed[k + 1].pick = arm;
         out.push_back(std::move(changed));
       }
     }
@@ -58,10 +78,15 @@ TaskResult searchArms(const std::shared_ptr<const RobotModel>& robot, const Scen
   ArmSearchReport report;
   report.initial_duration_s = best.duration_s;
   int budget = solved_with.arm_search;
-  while (budget > 0 && !cancelRequested()) {
-    std::vector<std::vector<MoveArms>> tries = neighbours(armsOf(best));
-    if (tries.size() > static_cast<std::size_t>(budget)) tries.resize(static_cast<std::size_t>(budget));
-    if (tries.empty()) break;
+  // The changes are tried kChunk at a time, in order, going on from where the last kept change was: the best of a
+  // chunk that shortens the motion is kept at once, and the search ends when a whole pass keeps none.
+  std::size_t next = 0;      // of the current neighbours
+  std::size_t unchanged = 0;  // tried since the last change
+  std::vector<std::vector<MoveArms>> all = neighbours(armsOf(best));
+  while (budget > 0 && unchanged < all.size() && !cancelRequested()) {
+    std::vector<std::vector<MoveArms>> tries;
+    while (tries.size() < kChunk && static_cast<int>(tries.size()) < budget && tries.size() + unchanged < all.size())
+      tries.push_back(all[(next + tries.size()) % all.size()]);
     // The best try so far by (duration, index): the same winner whatever order the threads finish in.
     std::mutex mutex;
     std::optional<TaskResult> winner;
@@ -78,10 +103,18 @@ TaskResult searchArms(const std::shared_ptr<const RobotModel>& robot, const Scen
     budget -= static_cast<int>(tries.size());
     report.solves += static_cast<int>(tries.size());
     // The tolerance keeps a change that gains nothing measurable from counting as one.
-    if (!winner || !(winner->duration_s < best.duration_s - 1e-6) || cancelRequested()) break;
-    winner->attempts = std::move(best.attempts);
-    best = std::move(*winner);
-    ++report.changes;
+    if (winner && winner->duration_s < best.duration_s - 1e-6) {
+      winner->attempts = std::move(best.attempts);
+      best = std::move(*winner);
+      ++report.changes;
+      // Go on from the same place in the list of the new arms' changes (the single ones come first, as many).
+      next = (next + winner_index + 1) % all.size();
+      all = neighbours(armsOf(best));
+      unchanged = 0;
+    } else {
+      next = (next + tries.size()) % all.size();
+      unchanged += tries.size();
+    }
   }
   best.arm_search = report;
   return best;

@@ -1,7 +1,7 @@
 #pragma once
-// The arm search: once the task is solved, the arm (shoulder and elbow) of one pick or place at a time is changed and
-// the whole task solved again; the change that shortens the executed motion most is kept, until none does or the
-// budget of solves is spent. Each move's grasps are otherwise the nearest free ones, and round the wall the nearest
+// The arm search: once the task is solved, the arm (shoulder and elbow) of a pick or place is changed and the whole
+// task solved again; a change that shortens the executed motion is kept, until none does or the budget of solves is
+// spent. Each move's grasps are otherwise the nearest free ones, and round the wall the nearest
 // arm is often not the fastest, nor is the fastest for one move the best for the moves after it.
 
 #include <memory>
@@ -15,10 +15,11 @@
 namespace puma_blocks {
 
 /// \brief Improves `solved` (a solved result of `solved_with`) by changing its arms (TaskOptions::arms), spending at
-/// most `solved_with.arm_search` solves, each a whole solve without recovery. Every round tries each single change
-/// (another arm at one pick or place) on up to TaskOptions::threads threads and keeps the one with the shortest
-/// motion if it is shorter, the first of equals; the result is the same with any number of threads. Returns the
-/// best result with TaskResult::arm_search filled in.
+/// most `solved_with.arm_search` solves, each a whole solve without recovery. The changes are another arm at one
+/// pick or place, then one arm at a move's pick and place, or at a place and the next pick; they are tried eight at a
+/// time on up to TaskOptions::threads threads, the shortest motion of the eight kept where it is shorter (the
+/// first of equals), until a whole pass over the changes keeps none. The steps, and so the result, are the same
+/// with any number of threads. Returns the best result with TaskResult::arm_search filled in.
 TaskResult searchArms(const std::shared_ptr<const RobotModel>& robot, const Scenario& scenario,
                       const SelfCollisionMatrix& self_collision, const TaskOptions& solved_with, TaskResult solved);
 

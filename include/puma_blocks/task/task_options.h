@@ -63,8 +63,8 @@ struct TaskOptions {
   /// with, where a free grasp of that arm exists; else, and for moves beyond the list, the nearest grasps. The arm
   /// search sets it; a move with an arm given here is not compared (compare_arms).
   std::vector<MoveArms> arms;
-  /// Whole solves the arm search may spend after the task is solved (0: none): it changes the arm of one pick or
-  /// place at a time and keeps the change where the executed motion is shorter (searchArms in task/arm_search.h).
+  /// Whole solves the arm search may spend after the task is solved (0: none): it changes the arms of a pick or a
+  /// place (or two of them) and keeps a change where the executed motion is shorter (searchArms in task/arm_search.h).
   int arm_search = 0;
   bool return_home = true;           ///< end with a transfer back to the start configuration
   KinematicLimits limits;            ///< joint velocity / acceleration limits for timing
