@@ -66,6 +66,30 @@ TEST(TaskRecovery, ASceneTheFirstTryFailsIsSolvedByAnAlternativeAndSaysSo) {
   EXPECT_EQ(again.trajectory.points.size(), r.trajectory.points.size());
 }
 
+// The arm search solves again with the options of the try that solved (the recovery's), not those asked for, which
+// fail; the tries it lists are the recovery's.
+TEST(TaskRecovery, TheArmSearchGoesOnFromTheTryThatSolved) {
+  Fixture f = load("seed-5-two-stacks");
+  f.scenario = twoStacksBesideTheWall();
+  const TaskResult plain = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(plain.solved) << plain.failure;
+  ASSERT_GE(plain.attempts.size(), 2u);
+  f.options.arm_search = 16;
+  const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(r.solved) << r.failure;
+  EXPECT_EQ(r.arm_search.solves, 16);
+  EXPECT_DOUBLE_EQ(r.arm_search.initial_duration_s, plain.duration_s);
+  // Tried with the options asked for, every try would fail and nothing change.
+  EXPECT_GE(r.arm_search.changes, 1);
+  EXPECT_LT(r.duration_s, plain.duration_s);
+  EXPECT_EQ(r.strategy, plain.strategy);
+  EXPECT_EQ(r.moves.size(), plain.moves.size());
+  ASSERT_EQ(r.attempts.size(), plain.attempts.size());
+  for (std::size_t i = 0; i < r.attempts.size(); ++i) EXPECT_EQ(r.attempts[i].what, plain.attempts[i].what);
+  test::expectTowerBuilt(f, r);
+  test::expectTrajectorySound(f, r);
+}
+
 TEST(TaskRecovery, ABlockNoGraspReachesFailsEveryTryWithTheFirstReason) {
   // Four walls 1 cm from the block and a lid 4 cm above its top (as ImpossibleTasksCli has it): no alternative
   // frees it.
