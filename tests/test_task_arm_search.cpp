@@ -2,6 +2,9 @@
 // keeping what shortens the motion) shortens the motion beside the wall, stays sound, is written out, and gives
 // the same trajectory with any number of threads.
 
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -44,8 +47,13 @@ TEST(ArmSearch, ShortensTheMotionBesideTheWallAndStaysSound) {
   ASSERT_TRUE(plain.solved) << plain.failure;
   EXPECT_EQ(plain.arm_search.solves, 0);
   f.options.arm_search = 80;
+  std::vector<std::string> changes;  // the progress lines of the changes kept
+  f.options.progress = [&changes](const std::string& line) {
+    if (line.rfind("arm search: move ", 0) == 0) changes.push_back(line);
+  };
   const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
   ASSERT_TRUE(r.solved) << r.failure;
+  EXPECT_EQ(static_cast<int>(changes.size()), r.arm_search.changes);
   test::expectTrajectorySound(f, r);
   EXPECT_EQ(r.moves.size(), plain.moves.size());
   EXPECT_LE(r.arm_search.solves, 80);

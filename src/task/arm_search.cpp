@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <mutex>
 #include <optional>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "puma_blocks/common/cancellation.h"
 #include "puma_blocks/common/parallel_for.h"
+#include "puma_blocks/model/inverse_kinematics.h"
 
 namespace puma_blocks {
 
@@ -70,6 +73,25 @@ TaskOptions tryOptions(const TaskOptions& solved_with, const std::vector<MoveArm
   return o;
 }
 
+// "arm search: move 8 place right-up -> left-up; motion 66.19 s -> 64.75 s (96 solves)"
+std::string changeText(const TaskResult& from, const TaskResult& to, int solves) {
+  std::ostringstream text;
+  text << "arm search:";
+  const char* separator = " ";
+  const auto change = [&](std::size_t k, const char* what, int a, int b) {
+    if (a == b) return;
+    text << separator << "move " << k + 1 << " " << what << " " << armName(a) << " -> " << armName(b);
+    separator = ", ";
+  };
+  for (std::size_t k = 0; k < from.moves.size() && k < to.moves.size(); ++k) {
+    change(k, "pick", from.moves[k].arms.pick, to.moves[k].arms.pick);
+    change(k, "place", from.moves[k].arms.place, to.moves[k].arms.place);
+  }
+  text.precision(2);
+  text << std::fixed << "; motion " << from.duration_s << " s -> " << to.duration_s << " s (" << solves << " solves)";
+  return text.str();
+}
+
 }  // namespace
 
 TaskResult searchArms(const std::shared_ptr<const RobotModel>& robot, const Scenario& scenario,
@@ -104,6 +126,7 @@ TaskResult searchArms(const std::shared_ptr<const RobotModel>& robot, const Scen
     report.solves += static_cast<int>(tries.size());
     // The tolerance keeps a change that gains nothing measurable from counting as one.
     if (winner && winner->duration_s < best.duration_s - 1e-6) {
+      if (solved_with.progress) solved_with.progress(changeText(best, *winner, report.solves));
       winner->attempts = std::move(best.attempts);
       best = std::move(*winner);
       ++report.changes;
