@@ -14,6 +14,7 @@
 #include "puma_blocks/io/atomic_file.h"
 #include "puma_blocks/io/solution_writer.h"
 #include "puma_blocks/io/viewer_html.h"
+#include "puma_blocks/model/inverse_kinematics.h"
 #include "puma_blocks/task/strategy.h"
 #include "puma_blocks/task/task_solver.h"
 #include "puma_blocks/trajectory/kinematic_limits.h"
@@ -27,7 +28,7 @@ double ratio(double duration, double bound) { return bound > 0.0 ? duration / bo
 
 void printMoves(const TaskResult& r, const TaskOptions& o) {
   std::printf("\n  #  block     from                    to                      onto      plan ms  joint rad  tool m"
-              "  motion s  bound s  ratio  zoned s  ratio  clear mm\n");
+              "  motion s  bound s  ratio  zoned s  ratio  clear mm  arms (pick/place)\n");
   for (const MoveRecord& m : r.moves) {
     double joint = 0.0, tool = 0.0, clearance = std::numeric_limits<double>::infinity();
     for (const MotionRecord& x : m.motions) {
@@ -35,11 +36,12 @@ void printMoves(const TaskResult& r, const TaskOptions& o) {
       tool += x.tool_length;
       if (!isToolLine(x.kind)) clearance = std::min(clearance, x.min_clearance);
     }
-    std::printf("%3d  %-8s  (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %-8s %7.2f %10.3f %7.3f %9.2f %8.2f %6.2f %8.2f %6.2f %9.1f\n",
+    const std::string arms = m.arms.pick < 0 ? "-" : armName(m.arms.pick) + "/" + armName(m.arms.place);
+    std::printf("%3d  %-8s  (%6.3f, %6.3f, %6.3f)  (%6.3f, %6.3f, %6.3f)  %-8s %7.2f %10.3f %7.3f %9.2f %8.2f %6.2f %8.2f %6.2f %9.1f  %s\n",
                 m.index + 1, m.block.c_str(), m.from.x(), m.from.y(), m.from.z(), m.to.x(), m.to.y(), m.to.z(),
                 m.onto.c_str(), m.planning_time_s * 1e3, joint, tool, m.duration_s, m.bound_s,
                 ratio(m.duration_s, m.bound_s), m.zone_bound_s, ratio(m.duration_s, m.zone_bound_s),
-                std::isfinite(clearance) ? clearance * 1e3 : 0.0);
+                std::isfinite(clearance) ? clearance * 1e3 : 0.0, arms.c_str());
   }
   for (const MoveRecord& m : r.moves)
     if (m.margin < o.margin)
