@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "checker_impl.h"
+#include "joint_angle_table.h"
 #include "sphere_model.h"
 
 namespace puma_blocks {
@@ -76,6 +77,10 @@ struct SphereShape {
 struct SelfPair {
   std::uint16_t spheres = 0, exact = 0;
   float padding = 0.0f;  // self padding plus kMargin
+  // A pair that one joint alone turns: apart[JointAngleTable::cell(q[joint])] = 1 where it is certainly apart,
+  // and the spheres are not asked. Null for the others.
+  const std::uint8_t* apart = nullptr;
+  std::uint16_t joint = 0;
 };
 
 struct SphereModel {
@@ -86,7 +91,17 @@ struct SphereModel {
   std::vector<SphereObject> objects;
   std::vector<std::uint16_t> world;  // object indices, grouped by shape
   std::vector<SelfPair> self;
+  std::vector<std::shared_ptr<const checker_detail::JointAngleTable>> tables;  // what SelfPair::apart points into
 };
+
+// Bit l set where configuration l's angle of the pair's joint falls in a cell where the pair is apart. Plain
+// scalar code, the same for both kernels.
+inline std::uint32_t apartLanes(const SelfPair& p, const double* q, std::size_t lanes) {
+  std::uint32_t bits = 0;
+  for (std::size_t l = 0; l < lanes; ++l)
+    bits |= std::uint32_t{p.apart[checker_detail::JointAngleTable::cell(q[l])]} << l;
+  return bits;
+}
 
 // Configurations the kernel takes: finite, and small enough for its argument reduction; others are reported
 // colliding (never wrongly free).
@@ -118,6 +133,7 @@ struct Ops {
   static bool any(M m) { return m; }
   static bool all(M m) { return m; }
   static bool lane(M m, std::size_t) { return m; }
+  static M fromBits(std::uint32_t bits) { return bits != 0; }
   static void reduce(const double* q, F& r, M& swap, M& neg_s, M& neg_c) {
     // Rounds to the nearest integer, ties to even, as vroundpd does (|q| <= 1e4 here); std::nearbyint is a
     // libm call without SSE4.1.
@@ -158,6 +174,10 @@ struct Ops {
   static bool any(M m) { return _mm256_movemask_ps(m) != 0; }
   static bool all(M m) { return _mm256_movemask_ps(m) == 0xff; }
   static bool lane(M m, std::size_t l) { return (_mm256_movemask_ps(m) >> l) & 1; }
+  static M fromBits(std::uint32_t bits) {
+    const __m256i lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    return _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(static_cast<int>(bits)), lane_bit), lane_bit));
+  }
   static void reduce(const double* q, F& r, M& swap, M& neg_s, M& neg_c) {
     const __m256d two_over_pi = _mm256_set1_pd(0.63661977236758134308), half_pi = _mm256_set1_pd(1.57079632679489661923);
     __m128 rr[2];
@@ -328,6 +348,22 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
     s.spheres = a_spheres ? p.a : p.b;
     s.exact = a_spheres ? p.b : p.a;
     s.padding = static_cast<float>(c.self_padding + kMargin);
+    // Pairs that no joint or one joint alone turns against each other are decided ahead, exactly to within
+    // a cell of the joint's angle; those never near are left out.
+    const MovingShape& a = c.moving[p.a];
+    const MovingShape& b = c.moving[p.b];
+    const double clearance = c.self_padding + kMargin;
+    const checker_detail::PairMotion motion = checker_detail::pairMotion(robot, a, b);
+    if (motion.kind == checker_detail::PairMotion::Kind::Fixed &&
+        checker_detail::fixedPairApart(robot, a, b, clearance))
+      continue;
+    if (motion.kind == checker_detail::PairMotion::Kind::OneJoint) {
+      auto table = checker_detail::jointAngleTable(robot, a, b, motion.joint, clearance);
+      if (table->alwaysApart()) continue;
+      s.apart = table->apart.data();
+      s.joint = static_cast<std::uint16_t>(motion.joint);
+      m.tables.push_back(std::move(table));
+    }
     m.self.push_back(s);
   }
 

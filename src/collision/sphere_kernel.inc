@@ -260,7 +260,8 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
     return touch;
   };
   for (const SelfPair& p : m.self) {
-    const M bound = within(centre[p.spheres], centre[p.exact], m.shapes[p.spheres].bound + m.shapes[p.exact].bound + p.padding);
+    M bound = within(centre[p.spheres], centre[p.exact], m.shapes[p.spheres].bound + m.shapes[p.exact].bound + p.padding);
+    if (p.apart) bound = Ops::butNot(bound, Ops::fromBits(apartLanes(p, q[p.joint], W)));
     if (!Ops::any(Ops::butNot(bound, hit))) continue;
     const M first = side(p.spheres, p.exact, p.padding, bound);
     if (!Ops::any(Ops::butNot(first, hit))) continue;

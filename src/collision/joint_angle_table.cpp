@@ -1,0 +1,195 @@
+#include "joint_angle_table.h"
+
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <utility>
+
+#include "puma_blocks/model/forward_kinematics.h"
+
+namespace puma_blocks::checker_detail {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
+constexpr double kCellWidth = kTwoPi / JointAngleTable::kCells;
+// Cells per interval of the first, coarse pass.
+constexpr std::uint32_t kCoarseCells = JointAngleTable::kCells / 32;
+// Tables kept for the process; beyond that, tables are computed and not kept (a process planning for many
+// arms or paddings is not expected, and the cache must not grow without bound).
+constexpr std::size_t kMaxCachedTables = 256;
+
+// Whether the joint of the shape's frame only spins the shape about its own axis of symmetry.
+bool spinsInPlace(const RobotModel& robot, const MovingShape& shape) {
+  const Link& link = robot.links()[static_cast<std::size_t>(shape.frame)];
+  const Eigen::Vector3d& axis = link.axis;
+  constexpr double kTolerance = 1e-12;
+  if (shape.origin.translation().cross(axis).norm() > kTolerance) return false;
+  switch (shape.primitive.type) {
+    case Geometry::Type::Sphere: return true;
+    case Geometry::Type::Cylinder: return shape.origin.linear().col(2).cross(axis).norm() <= kTolerance;
+    case Geometry::Type::Box: return false;
+  }
+  return false;
+}
+
+// The shapes' poses (base frame) with every joint at 0 but `joint` at `angle`.
+std::pair<Pose, Pose> shapePoses(const RobotModel& robot, const MovingShape& a, const MovingShape& b, int joint,
+                                 double angle) {
+  JointVector q{};
+  if (joint >= 0) q[static_cast<std::size_t>(joint)] = angle;
+  LinkPoses poses;
+  computeLinkPoses(robot, q, poses);
+  return {Pose(poses.pose[static_cast<std::size_t>(a.frame)] * a.origin),
+          Pose(poses.pose[static_cast<std::size_t>(b.frame)] * b.origin)};
+}
+
+double distanceAt(const RobotModel& robot, const MovingShape& a, const MovingShape& b, int joint, double angle) {
+  const auto [pa, pb] = shapePoses(robot, a, b, joint, angle);
+  return std::max(0.0, collision_detail::distance(a.primitive, pa, b.primitive, pb));
+}
+
+// How fast (metres a radian) a point of the shape that `joint` moves can run: its farthest reach from the
+// joint's axis.
+double pointSpeed(const RobotModel& robot, const MovingShape& moved, int joint) {
+  JointVector q{};
+  LinkPoses poses;
+  computeLinkPoses(robot, q, poses);
+  const int link = robot.joints()[static_cast<std::size_t>(joint)].link;
+  const Pose& frame = poses.pose[static_cast<std::size_t>(link)];
+  const Eigen::Vector3d direction = frame.linear() * robot.links()[static_cast<std::size_t>(link)].axis;
+  const Eigen::Vector3d centre = (poses.pose[static_cast<std::size_t>(moved.frame)] * moved.origin).translation();
+  return (centre - frame.translation()).cross(direction).norm() / direction.norm() +
+         collision_detail::boundingRadius(moved.primitive) + 1e-9;
+}
+
+void appendPose(const Pose& p, std::vector<double>& key) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) key.push_back(p.matrix()(r, c));
+}
+
+// What the table depends on: the shapes, the clearance and the relative motion, which the relative poses at
+// two angles (0 and 1 rad) fix: the second is the first turned about the joint's axis by 1 rad.
+std::vector<double> tableKey(const RobotModel& robot, const MovingShape& a, const MovingShape& b, int joint,
+                             double clearance) {
+  std::vector<double> key;
+  for (const MovingShape* s : {&a, &b}) {
+    key.push_back(static_cast<double>(s->primitive.type));
+    for (int k = 0; k < 3; ++k) key.push_back(s->primitive.size[k]);
+  }
+  key.push_back(clearance);
+  for (const double angle : {0.0, 1.0}) {
+    const auto [pa, pb] = shapePoses(robot, a, b, joint, angle);
+    appendPose(Pose(pa.inverse() * pb), key);
+  }
+  return key;
+}
+
+// Marks cells [begin, end) apart where the distances at the ends bound the distance above the clearance, and
+// splits the interval where they cannot decide. Between two angles w apart with distances d0 and d1, the
+// distance is at least (d0 + d1 - speed w) / 2 and at most (d0 + d1 + speed w) / 2.
+class TableBuilder {
+ public:
+  TableBuilder(const RobotModel& robot, const MovingShape& a, const MovingShape& b, int joint, double clearance)
+      : robot_(robot), a_(a), b_(b), joint_(joint), clearance_(clearance),
+        speed_(pointSpeed(robot, (a.joints >> joint) & 1u ? a : b, joint)),
+        distance_(JointAngleTable::kCells + 1, std::numeric_limits<double>::quiet_NaN()) {}
+
+  JointAngleTable build() {
+    table_.apart.assign(JointAngleTable::kCells, 0);
+    for (std::uint32_t begin = 0; begin < JointAngleTable::kCells; begin += kCoarseCells)
+      decide(begin, begin + kCoarseCells);
+    return std::move(table_);
+  }
+
+ private:
+  double distance(std::uint32_t end) {
+    double& d = distance_[end];
+    if (std::isnan(d)) {
+      d = distanceAt(robot_, a_, b_, joint_, -kPi + end * kCellWidth);
+      ++table_.evaluations;
+    }
+    return d;
+  }
+
+  void decide(std::uint32_t begin, std::uint32_t end) {
+    const double d0 = distance(begin), d1 = distance(end);
+    const double sweep = speed_ * (end - begin) * kCellWidth;
+    if (0.5 * (d0 + d1 - sweep) > clearance_) {
+      for (std::uint32_t c = begin; c < end; ++c) table_.apart[c] = 1;
+      return;
+    }
+    if (end - begin == 1 || 0.5 * (d0 + d1 + sweep) <= clearance_) return;  // nothing in it can be apart
+    const std::uint32_t middle = begin + (end - begin) / 2;
+    decide(begin, middle);
+    decide(middle, end);
+  }
+
+  const RobotModel& robot_;
+  const MovingShape& a_;
+  const MovingShape& b_;
+  int joint_;
+  double clearance_;
+  double speed_;
+  std::vector<double> distance_;  // at the cells' ends, NaN until computed
+  JointAngleTable table_;
+};
+
+struct TableCache {
+  std::mutex mutex;
+  std::vector<std::pair<std::vector<double>, std::shared_ptr<const JointAngleTable>>> tables;
+};
+
+TableCache& tableCache() {
+  static TableCache cache;
+  return cache;
+}
+
+}  // namespace
+
+bool JointAngleTable::alwaysApart() const {
+  for (const std::uint8_t a : apart)
+    if (!a) return false;
+  return true;
+}
+
+PairMotion pairMotion(const RobotModel& robot, const MovingShape& a, const MovingShape& b) {
+  PairMotion motion;
+  if ((a.joints & ~b.joints) && (b.joints & ~a.joints)) return motion;  // different branches
+  const MovingShape& distal = (b.joints & ~a.joints) ? b : a;
+  unsigned relative = a.joints ^ b.joints;
+  const int own = robot.links()[static_cast<std::size_t>(distal.frame)].joint;
+  if (own >= 0 && (relative >> own) & 1u && spinsInPlace(robot, distal)) relative &= ~(1u << own);
+  if (relative == 0) {
+    motion.kind = PairMotion::Kind::Fixed;
+  } else if ((relative & (relative - 1)) == 0) {
+    motion.kind = PairMotion::Kind::OneJoint;
+    motion.joint = __builtin_ctz(relative);
+  }
+  return motion;
+}
+
+std::shared_ptr<const JointAngleTable> jointAngleTable(const RobotModel& robot, const MovingShape& a,
+                                                       const MovingShape& b, int joint, double clearance) {
+  const std::vector<double> key = tableKey(robot, a, b, joint, clearance);
+  TableCache& cache = tableCache();
+  {
+    std::lock_guard<std::mutex> lock(cache.mutex);
+    for (const auto& entry : cache.tables)
+      if (entry.first == key) return entry.second;
+  }
+  // Computed outside the lock: two threads may both compute one table, and get equal ones.
+  auto table = std::make_shared<const JointAngleTable>(TableBuilder(robot, a, b, joint, clearance).build());
+  std::lock_guard<std::mutex> lock(cache.mutex);
+  for (const auto& entry : cache.tables)
+    if (entry.first == key) return entry.second;
+  if (cache.tables.size() < kMaxCachedTables) cache.tables.emplace_back(key, table);
+  return table;
+}
+
+bool fixedPairApart(const RobotModel& robot, const MovingShape& a, const MovingShape& b, double clearance) {
+  return distanceAt(robot, a, b, -1, 0.0) > clearance;
+}
+
+}  // namespace puma_blocks::checker_detail
