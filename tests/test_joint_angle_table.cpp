@@ -1,7 +1,8 @@
 // The joint-angle tables of the sphere checker (src/collision/joint_angle_table.h): which self pairs one joint
 // alone turns, that a cell the table calls apart is apart wherever the FCL checker looks in it (at random
 // configurations, all six joints drawn), that the table is tight (only cells near contact are left to the
-// spheres), and that its cells wrap with the turns of the joint.
+// spheres), that its cells wrap with the turns of the joint, and that the FCL checker leaves out the pairs a
+// table proves never near.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "../src/collision/joint_angle_table.h"
 #include "../src/collision/robot_shapes.h"
@@ -150,6 +152,26 @@ TEST(JointAngleTable, DiscAgainstWristHousing) {
 TEST(JointAngleTable, WristAgainstForearm) {
   checkTable("link3", 1, "link5", 0.0);
   checkTable("link3", 1, "link5", 0.01);
+}
+
+// The FCL checker leaves the wrist cylinder against the forearm out where the table proves them apart (6.8 mm
+// apart whatever joint 4 does), and keeps it with a self padding that brings them within reach of each other.
+TEST(JointAngleTable, PairsNeverNearAreLeftOutOfTheChecker) {
+  const Scenario s = test::seedFiveBlockScene();
+  const auto tested = [&](double self_padding) {
+    CollisionOptions options;
+    options.self_padding = self_padding;
+    const CollisionChecker checker(test::puma(), s, WorldState::initial(s), test::shippedMatrix(), options);
+    bool wrist = false, disc = false;
+    for (const PrimitivePair& p : checker.narrowPhasePairs(JointVector{}, CollisionChecker::PairSelection::All)) {
+      wrist |= p.first_name == "link3" && p.second_name == "link5";
+      disc |= p.first_name == "link4" && p.second_name == "link6";
+    }
+    return std::make_pair(wrist, disc);
+  };
+  EXPECT_EQ(tested(0.0), std::make_pair(false, true));  // the disc does reach the housing
+  EXPECT_EQ(tested(0.005), std::make_pair(false, true));
+  EXPECT_EQ(tested(0.01), std::make_pair(true, true));
 }
 
 }  // namespace

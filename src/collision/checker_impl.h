@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <new>
 
 #include "ball_cover.h"
@@ -98,6 +99,14 @@ struct Bounds {
   double squaredDistance(const Eigen::Vector3d& p) const {
     return ((p - centre).cwiseAbs() - half).cwiseMax(0.0).squaredNorm();
   }
+};
+
+struct JointAngleTable;  // joint_angle_table.h
+
+// A self pair that one joint alone turns: its table over that joint's angle (null for the other pairs).
+struct SelfPairTable {
+  std::shared_ptr<const JointAngleTable> table;
+  int joint = -1;
 };
 
 struct ShapePair {
@@ -200,6 +209,7 @@ struct CollisionChecker::Impl {
   Bounds world_union;  // around every world object: one test rules a shape out of all of them
   std::vector<ShapePair> self_pairs;   // moving x moving
   std::vector<SelfPairMotion> self_motion;  // indexed like self_pairs
+  std::vector<SelfPairTable> self_tables;   // indexed like self_pairs
   // The broad phase's inputs, dense: by moving shape; the shapes with world pairs; by self pair, the squared
   // sum of the bounding radii (the second shape's padded).
   std::vector<ShapeCentre> centres;

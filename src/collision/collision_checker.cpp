@@ -4,6 +4,7 @@
 // touches the base pose.
 
 #include "checker_impl.h"
+#include "joint_angle_table.h"
 
 #include <limits>
 
@@ -44,6 +45,7 @@ void CollisionChecker::Impl::addMovingShapes() {
     m.padded = collision_detail::inflated(m.primitive, self_padding);
     m.padded_radius = collision_detail::boundingRadius(m.padded);
     m.fixed = robot->drivingJoint(r.link) < 0;
+    m.joints = collision_detail::movingJoints(*robot, m.frame);
     moving.push_back(m);
   }
   if (world.held_block >= 0) {
@@ -56,6 +58,7 @@ void CollisionChecker::Impl::addMovingShapes() {
     m.radius = collision_detail::boundingRadius(m.primitive);
     m.padded = collision_detail::inflated(m.primitive, self_padding);
     m.padded_radius = collision_detail::boundingRadius(m.padded);
+    m.joints = collision_detail::movingJoints(*robot, m.frame);
     moving.push_back(m);
   }
   if (moving.size() > kMaxMovingShapes)
@@ -133,7 +136,20 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
       } else if (holdsBlock(a_link ? a.link : b.link)) {
         continue;
       }
+      // A pair that no joint, or one joint alone, turns against each other is left out where it provably
+      // never comes within the padding (the wrist cylinder and the forearm stay 6.8 mm apart whatever joint 4
+      // does): it would cost a narrow phase on most queries and cap every distance bound at its small gap.
+      const double clearance = self_padding + kTableMargin;
+      const PairMotion motion = pairMotion(*robot, a, b);
+      if (motion.kind == PairMotion::Kind::Fixed && fixedPairApart(*robot, a, b, clearance)) continue;
+      SelfPairTable table;
+      if (motion.kind == PairMotion::Kind::OneJoint) {
+        table.table = jointAngleTable(*robot, a, b, motion.joint, clearance);
+        table.joint = motion.joint;
+        if (table.table->alwaysApart()) continue;
+      }
       self_pairs.push_back({static_cast<std::uint16_t>(i), static_cast<std::uint16_t>(j)});
+      self_tables.push_back(std::move(table));
     }
     for (std::size_t k = 0; k < fixed_world.size(); ++k) {
       if (moving[i].fixed || allowed(moving[i].id, fixed_world[k].id)) continue;

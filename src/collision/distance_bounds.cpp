@@ -17,7 +17,6 @@ void CollisionChecker::Impl::addCoverBalls() {
       balls.push_back(MovingBall{m.origin * b.centre, b.radius, b.padded_radius});
     }
     m.ball_end = static_cast<std::uint16_t>(balls.size());
-    m.joints = collision_detail::movingJoints(*robot, m.frame);
     m.reach = collision_detail::reachBounds(*robot, {collision_detail::RobotShape{m.frame, m.primitive, m.origin, m.radius}});
   }
   for (const ShapePair& p : self_pairs) {

@@ -19,6 +19,10 @@
 
 namespace puma_blocks::checker_detail {
 
+/// Added to the self padding where a table decides a pair: covers libccd's tolerance (1e-6 m) in the narrow
+/// phase it stands in for, and equals SphereChecker::kMargin.
+constexpr double kTableMargin = 5e-5;
+
 /// The angles of one joint, -pi .. pi, cut into kCells equal cells, and the cells over which a pair of shapes is
 /// certainly farther apart than a clearance.
 struct JointAngleTable {

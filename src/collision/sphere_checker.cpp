@@ -77,8 +77,8 @@ struct SphereShape {
 struct SelfPair {
   std::uint16_t spheres = 0, exact = 0;
   float padding = 0.0f;  // self padding plus kMargin
-  // A pair that one joint alone turns: apart[JointAngleTable::cell(q[joint])] = 1 where it is certainly apart,
-  // and the spheres are not asked. Null for the others.
+  // A pair that one joint alone turns: apart[JointAngleTable::cell(q[joint])] = 1 where it is certainly apart
+  // (by at least the self padding plus kMargin), and the spheres are not asked. Null for the others.
   const std::uint8_t* apart = nullptr;
   std::uint16_t joint = 0;
 };
@@ -348,21 +348,12 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
     s.spheres = a_spheres ? p.a : p.b;
     s.exact = a_spheres ? p.b : p.a;
     s.padding = static_cast<float>(c.self_padding + kMargin);
-    // Pairs that no joint or one joint alone turns against each other are decided ahead, exactly to within
-    // a cell of the joint's angle; those never near are left out.
-    const MovingShape& a = c.moving[p.a];
-    const MovingShape& b = c.moving[p.b];
-    const double clearance = c.self_padding + kMargin;
-    const checker_detail::PairMotion motion = checker_detail::pairMotion(robot, a, b);
-    if (motion.kind == checker_detail::PairMotion::Kind::Fixed &&
-        checker_detail::fixedPairApart(robot, a, b, clearance))
-      continue;
-    if (motion.kind == checker_detail::PairMotion::Kind::OneJoint) {
-      auto table = checker_detail::jointAngleTable(robot, a, b, motion.joint, clearance);
-      if (table->alwaysApart()) continue;
-      s.apart = table->apart.data();
-      s.joint = static_cast<std::uint16_t>(motion.joint);
-      m.tables.push_back(std::move(table));
+    // A pair that one joint alone turns is decided by its table wherever it calls the cell apart.
+    const checker_detail::SelfPairTable& table = c.self_tables[static_cast<std::size_t>(&p - c.self_pairs.data())];
+    if (table.table) {
+      s.apart = table.table->apart.data();
+      s.joint = static_cast<std::uint16_t>(table.joint);
+      m.tables.push_back(table.table);
     }
     m.self.push_back(s);
   }

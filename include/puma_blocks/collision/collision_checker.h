@@ -138,7 +138,10 @@ class CollisionChecker {
   /// True when the configuration is free of self and world collisions (joint limits are not checked here;
   /// a non-finite q is invalid). Tests the link pairs the SelfCollisionMatrix leaves enabled and every moving
   /// primitive against every world object, minus WorldState::allowed_contacts; the held block is not tested
-  /// against the links fixed at or below the flange (gripper, fingers). Thread safe; no heap allocation.
+  /// against the links fixed at or below the flange (gripper, fingers). Self pairs that no joint or one joint
+  /// alone turns against each other, and that provably never come within the self padding over a whole turn of
+  /// it (distances at the ends of 2048 cells of the angle, bounded between them by the farthest point's speed),
+  /// are left out: the wrist cylinder against the forearm. Thread safe; no heap allocation.
   bool isValid(const JointVector& q) const;
   /// Smallest distance between the arm (and held block) and the world objects (table, obstacles, blocks),
   /// metres, computed with FCL's GST_INDEP solver, less the padding; 0 when in collision (isValid(q) false). Pairs in
