@@ -123,7 +123,33 @@ struct WorldTest {
   std::size_t shape = 0;
   std::size_t begin = 0, end = 0;  // its world pairs
   double radius2 = 0.0;
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();  // of the box holding the shape, in its own frame
 };
+
+// Whether a turned box (centre, rotation: its axes' columns, half edges) is farther than kDisplacementMargin
+// from an axis-aligned one along one of the six face normals: a cheap separating-axis test, exact where it
+// answers (a box held in the other is never called apart). The wall's bounding sphere test passes the forearm
+// and the upper arm whenever they are near it, and the pedestal's the tool's shapes; this rejects most of those
+// pairs without libccd.
+inline bool boxesApart(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& half,
+                       const Bounds& other) {
+  const Eigen::Vector3d d = centre - other.centre;
+  const Eigen::Matrix3d spread = rotation.cwiseAbs();
+  if (((d.cwiseAbs() - spread * half - other.half).array() > kDisplacementMargin).any()) return true;
+  const Eigen::Vector3d local = rotation.transpose() * d;
+  return ((local.cwiseAbs() - half - spread.transpose() * other.half).array() > kDisplacementMargin).any();
+}
+
+// The same for two turned boxes (the six face normals; the nine edge-pair axes are left to libccd).
+inline bool boxesApart(const Eigen::Vector3d& centre_a, const Eigen::Matrix3d& rotation_a, const Eigen::Vector3d& half_a,
+                       const Eigen::Vector3d& centre_b, const Eigen::Matrix3d& rotation_b, const Eigen::Vector3d& half_b) {
+  const Eigen::Matrix3d relative = rotation_a.transpose() * rotation_b;  // b's axes in a's frame
+  const Eigen::Matrix3d spread = relative.cwiseAbs();
+  const Eigen::Vector3d d = rotation_a.transpose() * (centre_b - centre_a);
+  if (((d.cwiseAbs() - half_a - spread * half_b).array() > kDisplacementMargin).any()) return true;
+  return (((relative.transpose() * d).cwiseAbs() - half_b - spread.transpose() * half_a).array() > kDisplacementMargin)
+      .any();
+}
 
 // What the distance bounds need of a self pair: the joints moving one shape but not the other and their reach
 // over the two shapes; only they change the pair's relative pose.
@@ -249,6 +275,13 @@ struct CollisionChecker::Impl {
     return s.frames[static_cast<std::size_t>(moving[i].frame)] * moving[i].origin;
   }
 
+  Eigen::Matrix3d shapeRotation(const Scratch& s, std::size_t i) const {
+    const MovingShape& m = moving[i];
+    const auto& rotation = s.frames[static_cast<std::size_t>(m.frame)].linear();
+    if (m.origin_turned) return rotation * m.origin.linear();
+    return rotation;
+  }
+
   // The shape's placement from its frame's rotation and its centre (prepare() has it), no pose product.
   void place(const Scratch& s, std::size_t i, PlacedPrimitive& out, double rounding = 0.0) const {
     const MovingShape& m = moving[i];
@@ -287,9 +320,16 @@ struct CollisionChecker::Impl {
     for (const WorldTest& t : world_tests) {
       const Eigen::Vector3d& c = s.centre[t.shape];
       if (world_union.squaredDistance(c) > t.radius2) continue;
+      Eigen::Matrix3d rotation;
+      bool turned = false;  // rotation computed
       for (std::size_t k = t.begin; k < t.end; ++k) {
         const ShapePair& p = world_pairs[k];
         if (world_bounds[p.b].squaredDistance(c) > t.radius2) continue;
+        if (!turned) {
+          rotation = shapeRotation(s, t.shape);
+          turned = true;
+        }
+        if (boxesApart(c, rotation, t.half, world_bounds[p.b])) continue;
         const bool hit = collision_detail::intersect(placed(s, p.a), fixed_world[p.b].placed);
         if (visit(true, p, hit)) return;
       }
@@ -297,6 +337,10 @@ struct CollisionChecker::Impl {
     for (std::size_t k = 0; k < self_pairs.size(); ++k) {
       const ShapePair& p = self_pairs[k];
       if ((s.centre[p.a] - s.centre[p.b]).squaredNorm() > self_reach2[k]) continue;
+      // The second shape as tested, rounded by the self padding, lies in its box grown by the padding.
+      if (boxesApart(s.centre[p.a], shapeRotation(s, p.a), halfExtent(moving[p.a].primitive), s.centre[p.b],
+                     shapeRotation(s, p.b), halfExtent(moving[p.b].primitive) + Eigen::Vector3d::Constant(self_padding)))
+        continue;
       const bool hit = collision_detail::intersect(placed(s, p.a), placedPadded(s, p.b));
       if (visit(false, p, hit)) return;
     }

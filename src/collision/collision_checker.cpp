@@ -160,7 +160,8 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
   for (std::size_t i = 0; i < moving.size(); ++i) {
     centres.push_back({moving[i].origin.translation(), static_cast<std::size_t>(moving[i].frame)});
     if (world_range[i] < world_range[i + 1])
-      world_tests.push_back({i, world_range[i], world_range[i + 1], moving[i].radius * moving[i].radius});
+      world_tests.push_back({i, world_range[i], world_range[i + 1], moving[i].radius * moving[i].radius,
+                             halfExtent(moving[i].primitive)});
   }
   for (const ShapePair& p : self_pairs) {
     const double r = moving[p.a].radius + moving[p.b].padded_radius;
