@@ -146,7 +146,7 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
       if (motion.kind == PairMotion::Kind::OneJoint) {
         table.table = jointAngleTable(*robot, a, b, motion.joint, clearance);
         table.joint = motion.joint;
-        if (table.table->alwaysApart()) continue;
+        if (table.table->always_apart) continue;
       }
       self_pairs.push_back({static_cast<std::uint16_t>(i), static_cast<std::uint16_t>(j)});
       self_tables.push_back(std::move(table));

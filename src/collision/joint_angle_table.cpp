@@ -79,6 +79,9 @@ std::vector<double> tableKey(const RobotModel& robot, const MovingShape& a, cons
     for (int k = 0; k < 3; ++k) key.push_back(s->primitive.size[k]);
   }
   key.push_back(clearance);
+  const Joint& limits = robot.joints()[static_cast<std::size_t>(joint)];
+  key.push_back(limits.lower);
+  key.push_back(limits.upper);
   for (const double angle : {0.0, 1.0}) {
     const auto [pa, pb] = shapePoses(robot, a, b, joint, angle);
     appendPose(Pose(pa.inverse() * pb), key);
@@ -94,12 +97,16 @@ class TableBuilder {
   TableBuilder(const RobotModel& robot, const MovingShape& a, const MovingShape& b, int joint, double clearance)
       : robot_(robot), a_(a), b_(b), joint_(joint), clearance_(clearance),
         speed_(pointSpeed(robot, (a.joints >> joint) & 1u ? a : b, joint)),
+        lower_(robot.joints()[static_cast<std::size_t>(joint)].lower),
+        upper_(robot.joints()[static_cast<std::size_t>(joint)].upper),
         distance_(JointAngleTable::kCells + 1, std::numeric_limits<double>::quiet_NaN()) {}
 
   JointAngleTable build() {
     table_.apart.assign(JointAngleTable::kCells, 0);
     for (std::uint32_t begin = 0; begin < JointAngleTable::kCells; begin += kCoarseCells)
       decide(begin, begin + kCoarseCells);
+    table_.always_apart = true;
+    for (const std::uint8_t a : table_.apart) table_.always_apart &= a != 0;
     return std::move(table_);
   }
 
@@ -107,10 +114,19 @@ class TableBuilder {
   double distance(std::uint32_t end) {
     double& d = distance_[end];
     if (std::isnan(d)) {
-      d = distanceAt(robot_, a_, b_, joint_, -kPi + end * kCellWidth);
+      d = distanceAt(robot_, a_, b_, joint_, angle(end));
       ++table_.evaluations;
     }
     return d;
+  }
+
+  static double angle(std::uint32_t end) { return -kPi + end * kCellWidth; }
+
+  // Whether some angle of [from, to], turned by whole turns, lies within the joint's limits.
+  bool withinLimits(double from, double to) const {
+    for (int turns = -3; turns <= 3; ++turns)
+      if (from + turns * kTwoPi <= upper_ && to + turns * kTwoPi >= lower_) return true;
+    return false;
   }
 
   void decide(std::uint32_t begin, std::uint32_t end) {
@@ -121,6 +137,9 @@ class TableBuilder {
       return;
     }
     if (end - begin == 1 || 0.5 * (d0 + d1 + sweep) <= clearance_) return;  // nothing in it can be apart
+    // Beyond the limits only a pair that may never come near is worth the refining (it is left out then); where
+    // an end is in contact, the interval cannot be all apart.
+    if ((d0 <= clearance_ || d1 <= clearance_) && !withinLimits(angle(begin), angle(end))) return;
     const std::uint32_t middle = begin + (end - begin) / 2;
     decide(begin, middle);
     decide(middle, end);
@@ -132,6 +151,7 @@ class TableBuilder {
   int joint_;
   double clearance_;
   double speed_;
+  double lower_, upper_;  // the joint's limits
   std::vector<double> distance_;  // at the cells' ends, NaN until computed
   JointAngleTable table_;
 };
@@ -147,12 +167,6 @@ TableCache& tableCache() {
 }
 
 }  // namespace
-
-bool JointAngleTable::alwaysApart() const {
-  for (const std::uint8_t a : apart)
-    if (!a) return false;
-  return true;
-}
 
 PairMotion pairMotion(const RobotModel& robot, const MovingShape& a, const MovingShape& b) {
   PairMotion motion;

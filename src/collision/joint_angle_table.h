@@ -45,7 +45,7 @@ struct JointAngleTable {
     return c < kCells ? c : kCells - 1;
   }
   /// Whether every cell is apart (the pair never comes near).
-  bool alwaysApart() const;
+  bool always_apart = false;
 };
 
 /// What turns shape `b` against shape `a` (shapes of one arm, both moved by joints or fixed).
@@ -66,9 +66,10 @@ PairMotion pairMotion(const RobotModel& robot, const MovingShape& a, const Movin
 
 /// The table of the pair's OneJoint motion: the cells where the distance between the shapes stays above
 /// `clearance` (metres). Computed with FCL's distance at the cells' ends, refined from 32 cells down to kCells
-/// only where the distance bound cannot yet decide. Tables are kept for the process, keyed by what they depend
-/// on (the shapes, their relative pose at two angles and the clearance), so checkers of the same arm share them;
-/// computing one takes about a millisecond. Thread safe.
+/// only where the distance bound cannot yet decide; beyond the joint's limits (which planners do not sample) an
+/// interval with an end in contact is not refined, and stays with the spheres. Tables are kept
+/// for the process, keyed by what they depend on (the shapes, their relative pose at two angles, the limits and
+/// the clearance), so checkers of the same arm share them; computing one takes under a millisecond. Thread safe.
 std::shared_ptr<const JointAngleTable> jointAngleTable(const RobotModel& robot, const MovingShape& a,
                                                        const MovingShape& b, int joint, double clearance);
 
