@@ -127,6 +127,7 @@ struct Ops {
   static M le(F a, F b) { return a <= b; }
   static F select(M m, F a, F b) { return m ? a : b; }
   static M none() { return false; }
+  static M all_lanes() { return true; }
   static M both(M a, M b) { return a && b; }
   static M either(M a, M b) { return a || b; }
   static M butNot(M a, M b) { return a && !b; }
@@ -168,6 +169,7 @@ struct Ops {
   static M le(F a, F b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ); }
   static F select(M m, F a, F b) { return _mm256_blendv_ps(b, a, m); }
   static M none() { return _mm256_setzero_ps(); }
+  static M all_lanes() { return _mm256_castsi256_ps(_mm256_set1_epi32(-1)); }
   static M both(M a, M b) { return _mm256_and_ps(a, b); }
   static M either(M a, M b) { return _mm256_or_ps(a, b); }
   static M butNot(M a, M b) { return _mm256_andnot_ps(b, a); }

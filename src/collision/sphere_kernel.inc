@@ -64,9 +64,9 @@ inline M near(const F* p, const SphereObject& o, float reach, bool as_box = fals
   return Ops::le(d2, Ops::set(r * r));
 }
 
-// Half edges of the world-axis box around shape s (its primitive's box turned by its pose).
-inline void shapeExtent(const Frame& f, const SphereShape& s, F* extent) {
-  F rot[9];
+// Half edges of the world-axis box around shape s (its primitive's box turned by its pose), and that pose's
+// rotation (its axes' columns).
+inline void shapeExtent(const Frame& f, const SphereShape& s, F* extent, F* rot) {
   if (s.turned) {
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k)
@@ -80,6 +80,23 @@ inline void shapeExtent(const Frame& f, const SphereShape& s, F* extent) {
   for (int r = 0; r < 3; ++r)
     extent[r] = Ops::add(Ops::add(Ops::mul(Ops::abs(rot[3 * r]), Ops::set(h[0])), Ops::mul(Ops::abs(rot[3 * r + 1]), Ops::set(h[1]))),
                          Ops::mul(Ops::abs(rot[3 * r + 2]), Ops::set(h[2])));
+}
+
+// Whether the object's box, grown by its padding, reaches the shape's own (turned) box along each of that box's
+// axes: the separating-axis test on the three normals the world-axis test (boxesNear) leaves out, which is what
+// tells a long link lying diagonally beside the wall from one touching it.
+inline M turnedBoxNear(const F* c, const F* rot, const SphereShape& s, const SphereObject& o) {
+  const F d[3] = {Ops::sub(c[0], Ops::set(o.centre[0])), Ops::sub(c[1], Ops::set(o.centre[1])),
+                  Ops::sub(c[2], Ops::set(o.centre[2]))};
+  M near = Ops::all_lanes();
+  for (int k = 0; k < 3; ++k) {
+    const F local = Ops::add(Ops::add(Ops::mul(rot[k], d[0]), Ops::mul(rot[3 + k], d[1])), Ops::mul(rot[6 + k], d[2]));
+    const F spread = Ops::add(Ops::add(Ops::mul(Ops::abs(rot[k]), Ops::set(o.half[0])), Ops::mul(Ops::abs(rot[3 + k]), Ops::set(o.half[1]))),
+                              Ops::mul(Ops::abs(rot[6 + k]), Ops::set(o.half[2])));
+    const F gap = Ops::sub(Ops::sub(Ops::abs(local), Ops::set(s.box_half[k])), spread);
+    near = Ops::both(near, Ops::le(gap, Ops::set(o.padding)));
+  }
+  return near;
 }
 
 // Whether the box about `c` with half edges `extent` comes within the object's padding of its bounding box.
@@ -168,7 +185,7 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
     const M cluster = s.has_cluster ? near(centre[i], s.cluster, s.bound) : Ops::none();
     const bool grouped = s.group_end - s.group_begin > 1;
     bool boxed = false;
-    F extent[3];
+    F extent[3], rot[9];
     std::uint32_t placed = 0, group_placed = 0;  // bit g: group g's sphere centres, its own centre computed
     F group_centre[collision_detail::kMaxSpheresPerShape][3];
     for (std::uint32_t k = s.world_begin; k < s.world_end; ++k) {
@@ -181,10 +198,12 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
       // The shape's own box (turned), through its world bounding box, against the object's box: much tighter
       // than the bounding sphere for the long links.
       if (!boxed) {
-        shapeExtent(frames[s.frame], s, extent);
+        shapeExtent(frames[s.frame], s, extent, rot);
         boxed = true;
       }
       bound = Ops::both(bound, boxesNear(centre[i], extent, o));
+      if (!Ops::any(Ops::butNot(bound, hit))) continue;
+      bound = Ops::both(bound, turnedBoxNear(centre[i], rot, s, o));
       if (!Ops::any(Ops::butNot(bound, hit))) continue;
       M spheres = Ops::none();
       for (std::uint32_t gi = s.group_begin; gi < s.group_end; ++gi) {
