@@ -2,6 +2,7 @@
 // shapes (or the held block) could touch the scene or each other. The cover balls they read are built here too.
 
 #include "checker_impl.h"
+#include "joint_angle_table.h"
 
 #include <limits>
 
@@ -26,7 +27,9 @@ void CollisionChecker::Impl::addCoverBalls() {
     const std::array<double, kDof> both = collision_detail::reachBounds(
         *robot, {collision_detail::RobotShape{a.frame, a.primitive, a.origin, a.radius},
                  collision_detail::RobotShape{b.frame, b.primitive, b.origin, b.radius}});
-    const unsigned relative = a.joints ^ b.joints;
+    // A joint that only spins a shape about its axis of symmetry does not bring the pair closer (the disc
+    // against the wrist housing under joint 6).
+    const unsigned relative = checker_detail::turningJoints(*robot, a, b);
     for (std::size_t j = 0; j < kDof; ++j)
       if (relative & (1u << j)) motion.reach[j] = both[j];
     self_motion.push_back(motion);

@@ -168,13 +168,19 @@ TableCache& tableCache() {
 
 }  // namespace
 
+unsigned turningJoints(const RobotModel& robot, const MovingShape& a, const MovingShape& b) {
+  unsigned relative = a.joints ^ b.joints;
+  if ((a.joints & ~b.joints) && (b.joints & ~a.joints)) return relative;  // different branches
+  const MovingShape& distal = (b.joints & ~a.joints) ? b : a;
+  const int own = robot.links()[static_cast<std::size_t>(distal.frame)].joint;
+  if (own >= 0 && (relative >> own) & 1u && spinsInPlace(robot, distal)) relative &= ~(1u << own);
+  return relative;
+}
+
 PairMotion pairMotion(const RobotModel& robot, const MovingShape& a, const MovingShape& b) {
   PairMotion motion;
   if ((a.joints & ~b.joints) && (b.joints & ~a.joints)) return motion;  // different branches
-  const MovingShape& distal = (b.joints & ~a.joints) ? b : a;
-  unsigned relative = a.joints ^ b.joints;
-  const int own = robot.links()[static_cast<std::size_t>(distal.frame)].joint;
-  if (own >= 0 && (relative >> own) & 1u && spinsInPlace(robot, distal)) relative &= ~(1u << own);
+  const unsigned relative = turningJoints(robot, a, b);
   if (relative == 0) {
     motion.kind = PairMotion::Kind::Fixed;
   } else if ((relative & (relative - 1)) == 0) {

@@ -59,9 +59,13 @@ struct PairMotion {
   int joint = -1;
 };
 
-/// The joints between the two shapes' frames, less the last joint before a shape that it only spins about the
-/// shape's own axis of symmetry (a cylinder on that axis, or a sphere centred on it): those leave the space the
-/// shape fills as it is.
+/// Bit j set when joint j changes where the two shapes are relative to each other: the joints between their
+/// frames, less the last joint before a shape that it only spins about the shape's own axis of symmetry (a
+/// cylinder on that axis, or a sphere centred on it), which leaves the space the shape fills as it is. Shapes
+/// on different branches: every joint moving one and not the other.
+unsigned turningJoints(const RobotModel& robot, const MovingShape& a, const MovingShape& b);
+
+/// turningJoints as a PairMotion (Several for shapes on different branches).
 PairMotion pairMotion(const RobotModel& robot, const MovingShape& a, const MovingShape& b);
 
 /// The table of the pair's OneJoint motion: the cells where the distance between the shapes stays above
