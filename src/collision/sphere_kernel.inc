@@ -64,18 +64,23 @@ inline M near(const F* p, const SphereObject& o, float reach, bool as_box = fals
   return Ops::le(d2, Ops::set(r * r));
 }
 
+// The rotation of shape s's own frame (columns: its axes in the world).
+inline void shapeRotation(const Frame& f, const SphereShape& s, F* rot) {
+  if (!s.turned) {
+    for (int k = 0; k < 9; ++k) rot[k] = f.r[k];
+    return;
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k)
+      rot[3 * r + k] = Ops::add(Ops::add(Ops::mul(f.r[3 * r], Ops::set(s.rotation[k])),
+                                         Ops::mul(f.r[3 * r + 1], Ops::set(s.rotation[3 + k]))),
+                                Ops::mul(f.r[3 * r + 2], Ops::set(s.rotation[6 + k])));
+}
+
 // Half edges of the world-axis box around shape s (its primitive's box turned by its pose), and that pose's
 // rotation (its axes' columns).
 inline void shapeExtent(const Frame& f, const SphereShape& s, F* extent, F* rot) {
-  if (s.turned) {
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k)
-        rot[3 * r + k] = Ops::add(Ops::add(Ops::mul(f.r[3 * r], Ops::set(s.rotation[k])),
-                                           Ops::mul(f.r[3 * r + 1], Ops::set(s.rotation[3 + k]))),
-                                  Ops::mul(f.r[3 * r + 2], Ops::set(s.rotation[6 + k])));
-  } else {
-    for (int k = 0; k < 9; ++k) rot[k] = f.r[k];
-  }
+  shapeRotation(f, s, rot);
   const float* h = s.box_half;
   for (int r = 0; r < 3; ++r)
     extent[r] = Ops::add(Ops::add(Ops::mul(Ops::abs(rot[3 * r]), Ops::set(h[0])), Ops::mul(Ops::abs(rot[3 * r + 1]), Ops::set(h[1]))),
@@ -108,6 +113,35 @@ inline M boxesNear(const F* c, const F* extent, const SphereObject& o) {
     d2 = Ops::add(d2, Ops::mul(gap, gap));
   }
   return Ops::le(d2, Ops::set(o.padding * o.padding));
+}
+
+// Whether two shapes' boxes come within `padding` of each other along each of their six face normals (the
+// separating-axis test without the edge axes): a superset of the pairs that touch, much tighter than their
+// bounding spheres for the long and flat shapes (the pedestal, the forearm, the gripper).
+inline M boxesMeet(const F* ca, const F* ra, const float* ha, const F* cb, const F* rb, const float* hb, float padding) {
+  F rel[9], spread[9], d[3];
+  const F w[3] = {Ops::sub(cb[0], ca[0]), Ops::sub(cb[1], ca[1]), Ops::sub(cb[2], ca[2])};
+  for (int i = 0; i < 3; ++i) {
+    d[i] = Ops::add(Ops::add(Ops::mul(ra[i], w[0]), Ops::mul(ra[3 + i], w[1])), Ops::mul(ra[6 + i], w[2]));
+    for (int j = 0; j < 3; ++j) {
+      rel[3 * i + j] = Ops::add(Ops::add(Ops::mul(ra[i], rb[j]), Ops::mul(ra[3 + i], rb[3 + j])), Ops::mul(ra[6 + i], rb[6 + j]));
+      spread[3 * i + j] = Ops::abs(rel[3 * i + j]);
+    }
+  }
+  const F pad = Ops::set(padding);
+  M meet = Ops::all_lanes();
+  for (int i = 0; i < 3; ++i) {  // a's normals
+    const F reach = Ops::add(Ops::add(Ops::add(Ops::set(ha[i]), Ops::mul(spread[3 * i], Ops::set(hb[0]))),
+                                      Ops::mul(spread[3 * i + 1], Ops::set(hb[1]))), Ops::mul(spread[3 * i + 2], Ops::set(hb[2])));
+    meet = Ops::both(meet, Ops::le(Ops::sub(Ops::abs(d[i]), reach), pad));
+  }
+  for (int j = 0; j < 3; ++j) {  // b's normals
+    const F along = Ops::add(Ops::add(Ops::mul(rel[j], d[0]), Ops::mul(rel[3 + j], d[1])), Ops::mul(rel[6 + j], d[2]));
+    const F reach = Ops::add(Ops::add(Ops::add(Ops::set(hb[j]), Ops::mul(spread[j], Ops::set(ha[0]))),
+                                      Ops::mul(spread[3 + j], Ops::set(ha[1]))), Ops::mul(spread[6 + j], Ops::set(ha[2])));
+    meet = Ops::both(meet, Ops::le(Ops::sub(Ops::abs(along), reach), pad));
+  }
+  return meet;
 }
 
 inline M within(const F* a, const F* b, float reach) {
@@ -229,21 +263,13 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
   }
   // The self pairs: one shape's spheres, moved into the other's frame, against it; where they touch, the other
   // shape's spheres against the first. Each test holds every real contact, so both must report one.
-  const auto side = [&](std::size_t spheres_of, std::size_t exact, float padding, M gate) -> M {
+  // `boxes`: where the bounding sphere does not rule a lane out, the two shapes' boxes are tested before the
+  // spheres (on the first side only: the second runs on the lanes where the first found spheres touching).
+  const auto side = [&](std::size_t spheres_of, std::size_t exact, float padding, M gate, bool boxes) -> M {
     const SphereShape& ss = m.shapes[spheres_of];
     const SphereShape& se = m.shapes[exact];
-    // The exact shape's rotation (columns: its axes in the world).
-    const Frame& fe = frames[se.frame];
-    F rot[9];
-    if (se.turned) {
-      for (int r = 0; r < 3; ++r)
-        for (int k = 0; k < 3; ++k)
-          rot[3 * r + k] = Ops::add(Ops::add(Ops::mul(fe.r[3 * r], Ops::set(se.rotation[k])),
-                                             Ops::mul(fe.r[3 * r + 1], Ops::set(se.rotation[3 + k]))),
-                                    Ops::mul(fe.r[3 * r + 2], Ops::set(se.rotation[6 + k])));
-    } else {
-      for (int k = 0; k < 9; ++k) rot[k] = fe.r[k];
-    }
+    F rot[9];  // the exact shape's axes in the world
+    shapeRotation(frames[se.frame], se, rot);
     const F* ce = centre[exact];
     const auto local = [&](const F* x, F* out) {
       const F d[3] = {Ops::sub(x[0], ce[0]), Ops::sub(x[1], ce[1]), Ops::sub(x[2], ce[2])};
@@ -253,8 +279,14 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
     // The bounding sphere against the exact shape's box (the pedestal is too long for a bounding sphere).
     F lc[3];
     local(centre[spheres_of], lc);
-    const M close = Ops::both(gate, near(lc, se.exact, ss.bound + padding, true));
+    M close = Ops::both(gate, near(lc, se.exact, ss.bound + padding, true));
     if (!Ops::any(Ops::butNot(close, hit))) return Ops::none();
+    if (boxes) {
+      F rs[9];
+      shapeRotation(frames[ss.frame], ss, rs);
+      close = Ops::both(close, boxesMeet(centre[exact], rot, se.box_half, centre[spheres_of], rs, ss.box_half, padding));
+      if (!Ops::any(Ops::butNot(close, hit))) return Ops::none();
+    }
     const bool grouped = ss.group_end - ss.group_begin > 1;
     M touch = Ops::none();
     for (std::uint32_t gi = ss.group_begin; gi < ss.group_end; ++gi) {
@@ -282,9 +314,10 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
     M bound = within(centre[p.spheres], centre[p.exact], m.shapes[p.spheres].bound + m.shapes[p.exact].bound + p.padding);
     if (p.apart) bound = Ops::butNot(bound, Ops::fromBits(apartLanes(p, q[p.joint], W)));
     if (!Ops::any(Ops::butNot(bound, hit))) continue;
-    const M first = side(p.spheres, p.exact, p.padding, bound);
+
+    const M first = side(p.spheres, p.exact, p.padding, bound, true);
     if (!Ops::any(Ops::butNot(first, hit))) continue;
-    hit = Ops::either(hit, side(p.exact, p.spheres, p.padding, first));
+    hit = Ops::either(hit, side(p.exact, p.spheres, p.padding, first, false));
     if (Ops::all(hit)) return hit;
   }
   return hit;
