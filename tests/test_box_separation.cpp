@@ -42,53 +42,47 @@ void tally(bool apart, bool intersecting, double distance, Tally& t) {
   }
 }
 
-TEST(BoxesApart, TurnedAgainstAxisAlignedNeverMissesAnIntersection) {
-  std::mt19937_64 rng(5);
+// 20,000 random pairs near each other, `a` turned; `b` turned too when `turned_b`, else axis-aligned at the
+// origin (a world object's bounds); the second shape rounded by 0, 1 or 2 cm when `padded` (as a self pair).
+Tally randomPairs(std::uint64_t seed, bool turned_b, bool padded) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> offset(-0.5, 0.5);
   Tally t;
   for (int i = 0; i < 20000; ++i) {
     const Primitive a = randomPrimitive(rng), b = randomPrimitive(rng);
-    const Eigen::Matrix3d ra = randomRotation(rng);
-    const Eigen::Vector3d ca(offset(rng), offset(rng), offset(rng)), cb = Eigen::Vector3d::Zero();
+    const double padding = padded ? (i % 3) * 0.01 : 0.0;
     Pose pa = Pose::Identity(), pb = Pose::Identity();
-    pa.linear() = ra;
-    pa.translation() = ca;
-    // The world object's bounds, as the checker keeps them: its box, axis-aligned.
-    const Bounds bounds{cb, halfExtent(b)};
-    const bool apart = checker_detail::boxesApart(ca, ra, halfExtent(a), bounds);
+    pa.linear() = randomRotation(rng);
+    pa.translation() = Eigen::Vector3d(offset(rng), offset(rng), offset(rng));
+    if (turned_b) {
+      pb.linear() = randomRotation(rng);
+      pb.translation() = Eigen::Vector3d(offset(rng), offset(rng), offset(rng));
+    }
+    const Eigen::Vector3d grown = halfExtent(b) + Eigen::Vector3d::Constant(padding);
+    const bool apart =
+        turned_b ? checker_detail::boxesApart(pa.translation(), pa.linear(), halfExtent(a), pb.translation(),
+                                              pb.linear(), grown)
+                 : checker_detail::boxesApart(pa.translation(), pa.linear(), halfExtent(a),
+                                              Bounds{pb.translation(), grown});
     collision_detail::PlacedPrimitive xa, xb;
     collision_detail::place(a, pa, xa);
-    collision_detail::place(b, pb, xb);
-    tally(apart, collision_detail::intersect(xa, xb), collision_detail::distance(a, pa, b, pb), t);
+    collision_detail::place(b, pb, xb, padding);
+    tally(apart, collision_detail::intersect(xa, xb), collision_detail::distance(a, pa, b, pb) - padding, t);
   }
-  std::printf("turned against axis-aligned: %zu intersecting; %zu of %zu pairs over 5 cm apart called apart\n",
-              t.intersecting, t.far_apart, t.far);
+  std::printf("%s: %zu intersecting; %zu of %zu pairs over 5 cm apart called apart\n",
+              turned_b ? "two turned shapes" : "turned against axis-aligned", t.intersecting, t.far_apart, t.far);
+  return t;
+}
+
+TEST(BoxesApart, TurnedAgainstAxisAlignedNeverMissesAnIntersection) {
+  const Tally t = randomPairs(5, false, false);
   EXPECT_GT(t.intersecting, 1000u);
   EXPECT_EQ(t.wrong, 0u);
   EXPECT_GT(t.far_apart, t.far * 8 / 10);
 }
 
 TEST(BoxesApart, TwoTurnedShapesNeverMissAnIntersectionWithThePadding) {
-  std::mt19937_64 rng(6);
-  std::uniform_real_distribution<double> offset(-0.5, 0.5);
-  Tally t;
-  for (int i = 0; i < 20000; ++i) {
-    const Primitive a = randomPrimitive(rng), b = randomPrimitive(rng);
-    const double padding = (i % 3) * 0.01;
-    Pose pa = Pose::Identity(), pb = Pose::Identity();
-    pa.linear() = randomRotation(rng);
-    pb.linear() = randomRotation(rng);
-    pa.translation() = Eigen::Vector3d(offset(rng), offset(rng), offset(rng));
-    pb.translation() = Eigen::Vector3d(offset(rng), offset(rng), offset(rng));
-    const bool apart = checker_detail::boxesApart(pa.translation(), pa.linear(), halfExtent(a), pb.translation(),
-                                                  pb.linear(), halfExtent(b) + Eigen::Vector3d::Constant(padding));
-    collision_detail::PlacedPrimitive xa, xb;
-    collision_detail::place(a, pa, xa);
-    collision_detail::place(b, pb, xb, padding);  // rounded, as the second shape of a self pair
-    tally(apart, collision_detail::intersect(xa, xb), collision_detail::distance(a, pa, b, pb) - padding, t);
-  }
-  std::printf("two turned shapes: %zu intersecting; %zu of %zu pairs over 5 cm apart called apart\n", t.intersecting,
-              t.far_apart, t.far);
+  const Tally t = randomPairs(6, true, true);
   EXPECT_GT(t.intersecting, 1000u);
   EXPECT_EQ(t.wrong, 0u);
   EXPECT_GT(t.far_apart, t.far * 7 / 10);
