@@ -20,9 +20,12 @@ namespace puma_blocks {
 /// (collision_detail::sphereCover); a sphere is tested against the world objects exactly (sphere-box and
 /// sphere-cylinder distance). A self pair tests the spheres of one shape (the one with the smaller bound)
 /// against the other shape itself, exactly, in that shape's frame: only one side's spheres stick out, which
-/// matters for the pairs that stay millimetres apart (the wrist cylinder and the forearm's end). Cheaper
-/// tests go first and gate the exact ones: a box around the blocks; each shape's bounding sphere, then its
-/// world-axis bounding box, against each object's box; a sphere per run of up to six neighbouring spheres.
+/// matters for the pairs that stay millimetres apart. Cheaper tests go first and gate the exact ones: a box
+/// around the blocks; each shape's bounding sphere, then its box on the world's and on its own axes, against
+/// each object's box; for a self pair, the bounding spheres, then the two boxes on their face normals; a
+/// sphere per run of up to six neighbouring spheres. A self pair that one joint alone turns against each other
+/// (the tool disc against the wrist housing) is answered from the CollisionChecker's table over that joint's
+/// angle wherever the table calls the cell apart.
 /// A self pair whose first side touches is tested the other way round too (the other shape's spheres against
 /// the first shape): each test holds every real contact, so a pair collides only when both say so.
 /// Computed in single precision with a margin (kMargin) added to every test, so that rounding never turns a
