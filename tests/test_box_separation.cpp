@@ -1,7 +1,8 @@
 // The collision checker's separating-axis pre-test (boxesApart in src/collision/checker_impl.h), which keeps
 // pairs from libccd: over random boxes and cylinders, turned and placed at random near each other, it never
 // calls apart a pair libccd finds intersecting (a rounded second shape too, as self pairs test it), and it does
-// call apart most of the pairs more than a few centimetres apart.
+// call apart most of the pairs more than a few centimetres apart; and its gap (boxGap) never exceeds FCL's distance,
+// so the clearance measurement may skip pairs on it.
 
 #include <gtest/gtest.h>
 
@@ -31,6 +32,7 @@ Eigen::Matrix3d randomRotation(std::mt19937_64& rng) {
 
 struct Tally {
   std::size_t intersecting = 0, wrong = 0, far = 0, far_apart = 0;
+  std::size_t gap_over = 0;  // boxGap above the distance: it would not be a lower bound
 };
 
 void tally(bool apart, bool intersecting, double distance, Tally& t) {
@@ -67,7 +69,12 @@ Tally randomPairs(std::uint64_t seed, bool turned_b, bool padded) {
     collision_detail::PlacedPrimitive xa, xb;
     collision_detail::place(a, pa, xa);
     collision_detail::place(b, pb, xb, padding);
-    tally(apart, collision_detail::intersect(xa, xb), collision_detail::distance(a, pa, b, pb) - padding, t);
+    const double distance = collision_detail::distance(a, pa, b, pb) - padding;
+    tally(apart, collision_detail::intersect(xa, xb), distance, t);
+    // The clearance measurement skips a pair whose gap is no smaller than the nearest distance found so far.
+    if (!turned_b && checker_detail::boxGap(pa.translation(), pa.linear(), halfExtent(a), Bounds{pb.translation(), grown}) >
+                         std::max(0.0, distance) + 1e-9)
+      ++t.gap_over;
   }
   std::printf("%s: %zu intersecting; %zu of %zu pairs over 5 cm apart called apart\n",
               turned_b ? "two turned shapes" : "turned against axis-aligned", t.intersecting, t.far_apart, t.far);
@@ -78,6 +85,7 @@ TEST(BoxesApart, TurnedAgainstAxisAlignedNeverMissesAnIntersection) {
   const Tally t = randomPairs(5, false, false);
   EXPECT_GT(t.intersecting, 1000u);
   EXPECT_EQ(t.wrong, 0u);
+  EXPECT_EQ(t.gap_over, 0u) << "boxGap must bound the distance from below";
   EXPECT_GT(t.far_apart, t.far * 8 / 10);
 }
 

@@ -126,18 +126,25 @@ struct WorldTest {
   Eigen::Vector3d half = Eigen::Vector3d::Zero();  // of the box holding the shape, in its own frame
 };
 
-// Whether a turned box (centre, rotation: its axes' columns, half edges) is farther than kDisplacementMargin
-// from an axis-aligned one along one of the six face normals: a cheap separating-axis test, exact where it
-// answers (a box held in the other is never called apart). The wall's bounding sphere test passes the forearm
-// and the upper arm whenever they are near it, and the pedestal's the tool's shapes; this rejects most of those
-// pairs without libccd.
-inline bool boxesApart(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& half,
-                       const Bounds& other) {
+// The largest gap between a turned box (centre, rotation: its axes' columns, half edges) and an axis-aligned
+// one along the six face normals: a lower bound on their distance where positive (the boxes' projections on a
+// line are that far apart), and never positive for boxes that touch.
+inline double boxGap(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& half,
+                     const Bounds& other) {
   const Eigen::Vector3d d = centre - other.centre;
   const Eigen::Matrix3d spread = rotation.cwiseAbs();
-  if (((d.cwiseAbs() - spread * half - other.half).array() > kDisplacementMargin).any()) return true;
+  const double world_axes = (d.cwiseAbs() - spread * half - other.half).maxCoeff();
   const Eigen::Vector3d local = rotation.transpose() * d;
-  return ((local.cwiseAbs() - half - spread.transpose() * other.half).array() > kDisplacementMargin).any();
+  return std::max(world_axes, (local.cwiseAbs() - half - spread.transpose() * other.half).maxCoeff());
+}
+
+// Whether the two boxes are farther than kDisplacementMargin apart along one of those normals: a cheap
+// separating-axis test, exact where it answers. The wall's bounding sphere test passes the forearm and the upper
+// arm whenever they are near it, and the pedestal's the tool's shapes; this rejects most of those pairs without
+// libccd.
+inline bool boxesApart(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& half,
+                       const Bounds& other) {
+  return boxGap(centre, rotation, half, other) > kDisplacementMargin;
 }
 
 // The same for two turned boxes (the six face normals; the nine edge-pair axes are left to libccd).

@@ -197,10 +197,21 @@ double CollisionChecker::Impl::nearestWorld(Scratch& s, std::string* robot_name,
   const auto lowerBound = [&](const ShapePair& p) {
     return std::max(0.0, std::sqrt(world_bounds[p.b].squaredDistance(s.centre[p.a])) - moving[p.a].radius);
   };
+  // A second one where the first cannot rule the pair out: the shape's box on the six face normals against the
+  // object's padded box, much tighter for the long links beside the wall (it halves the distance computations).
+  std::array<Eigen::Matrix3d, kMaxMovingShapes> rotation;
+  std::uint64_t has_rotation = 0;
+  const auto boxBound = [&](const ShapePair& p) {
+    if (!(has_rotation & (std::uint64_t{1} << p.a))) {
+      rotation[p.a] = shapeRotation(s, p.a);
+      has_rotation |= std::uint64_t{1} << p.a;
+    }
+    return boxGap(s.centre[p.a], rotation[p.a], halfExtent(moving[p.a].primitive), world_bounds[p.b]);
+  };
   double best = at_most;
   const ShapePair* best_pair = nullptr;
   const auto consider = [&](const ShapePair& p) {
-    if (lowerBound(p) >= best) return;
+    if (lowerBound(p) >= best || boxBound(p) >= best) return;
     const double d = std::max(0.0, collision_detail::distance(moving[p.a].primitive, shapePose(s, p.a),
                                                               fixed_world[p.b].primitive, fixed_world[p.b].pose) -
                                        fixed_world[p.b].padding);
