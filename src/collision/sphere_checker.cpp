@@ -94,6 +94,10 @@ struct SphereModel {
   std::vector<std::shared_ptr<const checker_detail::JointAngleTable>> tables;  // what SelfPair::apart points into
 };
 
+// The kernel skips a pair where its table says apart by the self padding plus the table's margin; the
+// sphere tests would have added kMargin: the two must agree.
+static_assert(checker_detail::kTableMargin == SphereChecker::kMargin, "table and sphere margins differ");
+
 // Bit l set where configuration l's angle of the pair's joint falls in a cell where the pair is apart. Plain
 // scalar code, the same for both kernels.
 inline std::uint32_t apartLanes(const SelfPair& p, const double* q, std::size_t lanes) {
