@@ -1,6 +1,6 @@
 // The sphere checker (issue 15) on the seed's 5-block scene (scenarios/seed-5-two-stacks.yaml): amortised time a
 // configuration of SphereChecker::isValidBatch and of single isValid calls, scalar and AVX2 kernels, beside
-// CollisionChecker::isValid on the same states.
+// CollisionChecker::isValid on the same states, and the search for a colliding state among eight.
 //
 //   build/benchmarks/bench_sphere_checker --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -104,6 +104,28 @@ void BM_SphereSingle(benchmark::State& state) {
   perConfig(state, n);
 }
 
+// A search for one colliding state among eight (SphereChecker::findCollision, as the motion validator's probes
+// and the via-point screen send them): ns a configuration searched, to set beside BM_SphereBatch.
+void BM_SphereFind(benchmark::State& state) {
+  const SphereChecker* c = kernel(state);
+  if (!c) return;
+  const auto& qs = fixture().sets[state.range(1)];
+  constexpr std::size_t kSearch = 8;
+  bool flags[kSearch];
+  std::size_t i = 0, n = 0, found = 0, searches = 0;
+  for (auto _ : state) {
+    const std::size_t b = c->findCollision(qs.data() + i, kSearch, flags);
+    benchmark::DoNotOptimize(flags);
+    found += b < kSearch;
+    ++searches;
+    i = (i + kSearch) % qs.size();
+    n += kSearch;
+  }
+  state.SetLabel(std::string(kSetNames[state.range(1)]) + (state.range(0) ? " avx2" : " scalar"));
+  state.counters["found"] = static_cast<double>(found) / static_cast<double>(searches);
+  perConfig(state, n);
+}
+
 void BM_FclIsValid(benchmark::State& state) {
   const auto& qs = fixture().sets[state.range(0)];
   const CollisionChecker& c = *fixture().checker;
@@ -119,6 +141,7 @@ void BM_FclIsValid(benchmark::State& state) {
 
 BENCHMARK(BM_SphereBatch)->ArgsProduct({{0, 1}, {0, 1, 2}});
 BENCHMARK(BM_SphereSingle)->ArgsProduct({{0, 1}, {0, 1, 2}});
+BENCHMARK(BM_SphereFind)->ArgsProduct({{0, 1}, {1, 2}});
 BENCHMARK(BM_FclIsValid)->DenseRange(0, 2);
 
 }  // namespace

@@ -214,6 +214,54 @@ TEST(SphereChecker, KernelsSingleAndBatchedCallsAgree) {
   }
 }
 
+// findCollision against the full answers: qs[0 .. b) free, the batch at b holds a colliding state, and every
+// state it flags collides; runs of every length and start, so the search crosses batches and ends in a padded one.
+TEST(SphereChecker, FindCollisionStopsAtTheFirstCollidingBatchAndFlagsOnlyCollisions) {
+  std::vector<SphereChecker::Kernel> kernels{SphereChecker::Kernel::Scalar};
+  if (SphereChecker::avx2Supported()) kernels.push_back(SphereChecker::Kernel::Avx2);
+  const Case c{"seed-5-two-stacks", true, 0.005};
+  const CollisionChecker exact = checkerFor(c);
+  std::vector<JointVector> qs = randomStates(4'000, 4242);
+  qs[1500][3] = std::numeric_limits<double>::quiet_NaN();
+  for (const SphereChecker::Kernel kernel : kernels) {
+    const SphereChecker spheres(exact, kernel);
+    std::unique_ptr<bool[]> valid(new bool[qs.size()]);
+    spheres.isValidBatch(qs.data(), qs.size(), valid.get());
+    std::size_t searches = 0, found = 0, partial = 0;
+    for (std::size_t begin = 0; begin + 40 <= qs.size(); begin += 7) {
+      const std::size_t count = 1 + (begin / 7) % 40;
+      bool flags[40];
+      std::fill(flags, flags + 40, false);
+      const std::size_t b = spheres.findCollision(qs.data() + begin, count, flags);
+      ++searches;
+      ASSERT_LE(b, count);
+      for (std::size_t i = 0; i < b; ++i) EXPECT_TRUE(valid[begin + i]) << begin + i;
+      if (b == count) {
+        for (std::size_t i = 0; i < count; ++i) EXPECT_TRUE(valid[begin + i]) << begin + i;
+        continue;
+      }
+      ++found;
+      EXPECT_EQ(b % spheres.lanes(), 0u);
+      const std::size_t end = std::min(b + spheres.lanes(), count);
+      std::size_t flagged = 0, colliding = 0;
+      for (std::size_t i = b; i < end; ++i) {
+        flagged += flags[i];
+        colliding += !valid[begin + i];
+        EXPECT_FALSE(flags[i] && valid[begin + i]) << begin + i;
+      }
+      for (std::size_t i = end; i < count; ++i) EXPECT_FALSE(flags[i]) << "written past the batch";
+      EXPECT_GE(flagged, 1u);
+      const bool holds_nan = begin + b <= 1500 && 1500 < begin + end;  // decided without the kernel
+      EXPECT_TRUE(!holds_nan || flags[1500 - begin]);
+      partial += !holds_nan && flagged < colliding;
+    }
+    EXPECT_GT(found, searches / 4);
+    EXPECT_LT(found, searches);
+    // With eight lanes the search stops before deciding every lane of some batches: that is its point.
+    EXPECT_TRUE(kernel != SphereChecker::Kernel::Avx2 || partial > 0);
+  }
+}
+
 TEST(SphereChecker, FixedLinksInCollisionMakeEverythingColliding) {
   Case c{"seed-5-two-stacks", false, 0.0};
   Scenario s = loadScenario(dataPath("scenarios/seed-5-two-stacks.yaml"));

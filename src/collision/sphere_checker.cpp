@@ -207,6 +207,7 @@ struct Ops {
 #pragma GCC pop_options
 
 using BatchKernel = void (*)(const SphereModel&, const JointVector*, std::size_t, bool*);
+using FindKernel = std::size_t (*)(const SphereModel&, const JointVector*, std::size_t, bool*);
 
 void storeMatrix(const Eigen::Matrix3d& r, float* out) {
   for (int i = 0; i < 3; ++i)
@@ -225,6 +226,7 @@ struct SphereChecker::Impl {
   bool static_collision = false;
   Kernel kernel = Kernel::Scalar;
   BatchKernel run = nullptr;
+  FindKernel find = nullptr;
 };
 
 bool SphereChecker::avx2Supported() {
@@ -369,6 +371,7 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
     throw InputError("SphereChecker", "kernel", "is AVX2, which this CPU does not support");
   impl_->kernel = kernel;
   impl_->run = kernel == Kernel::Avx2 ? &avx2::validBatch : &scalar::validBatch;
+  impl_->find = kernel == Kernel::Avx2 ? &avx2::findCollision : &scalar::findCollision;
 }
 
 SphereChecker::~SphereChecker() = default;
@@ -387,6 +390,14 @@ void SphereChecker::isValidBatch(const JointVector* qs, std::size_t count, bool*
     return;
   }
   impl_->run(impl_->model, qs, count, valid);
+}
+
+std::size_t SphereChecker::findCollision(const JointVector* qs, std::size_t count, bool* colliding) const {
+  if (impl_->static_collision) {
+    if (count > 0) std::fill(colliding, colliding + std::min(count, lanes()), true);
+    return 0;
+  }
+  return impl_->find(impl_->model, qs, count, colliding);
 }
 
 SphereChecker::Kernel SphereChecker::kernel() const { return impl_->kernel; }

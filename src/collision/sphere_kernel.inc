@@ -157,7 +157,10 @@ inline void groupCentres(const SphereModel& m, const Frame* frames, const Sphere
   for (std::uint32_t i = g.begin; i < g.end; ++i) transform(f, m.spheres[i].centre, out[i - s.sphere_begin]);
 }
 
-// The answers for W configurations: bit l of the result set when configuration l collides (spheres).
+// The answers for W configurations: bit l of the result set when configuration l collides (spheres). With
+// kStopAtAny it returns as soon as some lane is found colliding: the lanes set then collide, the others are
+// undecided. A search for a colliding state needs no more, and most batches it sends collide.
+template <bool kStopAtAny = false>
 inline M collides(const SphereModel& m, const double (*q)[W]) {
   // Forward kinematics of the frames the shapes hang from, W configurations at once.
   F sq[kDof], cq[kDof];
@@ -258,7 +261,7 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
         spheres = Ops::either(spheres, Ops::both(gate, touch));
       }
       hit = Ops::either(hit, spheres);
-      if (Ops::all(hit)) return hit;
+      if (kStopAtAny ? Ops::any(hit) : Ops::all(hit)) return hit;
     }
   }
   // The self pairs: one shape's spheres, moved into the other's frame, against it; where they touch, the other
@@ -318,23 +321,46 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
     const M first = side(p.spheres, p.exact, p.padding, bound, true);
     if (!Ops::any(Ops::butNot(first, hit))) continue;
     hit = Ops::either(hit, side(p.exact, p.spheres, p.padding, first, false));
-    if (Ops::all(hit)) return hit;
+    if (kStopAtAny ? Ops::any(hit) : Ops::all(hit)) return hit;
   }
   return hit;
 }
 
 // valid[i] for qs[0 .. count), W at a time; the last batch is filled up with copies of its first configuration.
+// Lanes past n are copies of lane 0, which computes them bit for bit the same: a copy never answers alone.
+inline std::size_t loadBatch(const JointVector* qs, std::size_t n, double (*q)[W], bool* ok) {
+  std::size_t unusable = 0;
+  for (std::size_t l = 0; l < W; ++l) {
+    const JointVector& x = qs[l < n ? l : 0];
+    ok[l] = usable(x);
+    unusable += l < n && !ok[l];
+    for (std::size_t j = 0; j < kDof; ++j) q[j][l] = ok[l] ? x[j] : 0.0;
+  }
+  return unusable;
+}
+
 inline void validBatch(const SphereModel& m, const JointVector* qs, std::size_t count, bool* valid) {
   for (std::size_t begin = 0; begin < count; begin += W) {
     const std::size_t n = std::min(W, count - begin);
     double q[kDof][W];
     bool ok[W];
-    for (std::size_t l = 0; l < W; ++l) {
-      const JointVector& x = qs[begin + (l < n ? l : 0)];
-      ok[l] = usable(x);
-      for (std::size_t j = 0; j < kDof; ++j) q[j][l] = ok[l] ? x[j] : 0.0;
-    }
+    loadBatch(qs + begin, n, q, ok);
     const M hit = collides(m, q);
     for (std::size_t l = 0; l < n; ++l) valid[begin + l] = ok[l] && !Ops::lane(hit, l);
   }
+}
+
+// SphereChecker::findCollision: the first batch with a colliding lane, and some of its colliding lanes.
+inline std::size_t findCollision(const SphereModel& m, const JointVector* qs, std::size_t count, bool* colliding) {
+  for (std::size_t begin = 0; begin < count; begin += W) {
+    const std::size_t n = std::min(W, count - begin);
+    double q[kDof][W];
+    bool ok[W];
+    const bool unusable = loadBatch(qs + begin, n, q, ok) > 0;
+    const M hit = unusable ? Ops::none() : collides<true>(m, q);
+    if (!unusable && !Ops::any(hit)) continue;
+    for (std::size_t l = 0; l < n; ++l) colliding[begin + l] = !ok[l] || Ops::lane(hit, l);
+    return begin;
+  }
+  return count;
 }

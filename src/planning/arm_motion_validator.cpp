@@ -28,6 +28,38 @@ constexpr double kProbes[] = {0.75, 0.5, 0.875, 1.0, 0.25, 0.625, 0.375, 0.125};
 constexpr unsigned int kRakedStates = 256;
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 
+// Whether some qs[i] (count <= kMaxSearch) collides as `exactCollides` judges it, asking it only about states the
+// spheres call colliding. The spheres stop at the first they find (SphereChecker::findCollision): most batches
+// these searches send collide, and one confirmed state settles them. Where the spheres found only false alarms,
+// the rest of that batch gets its full sphere answers and the search goes on after it. The answer is the one a
+// full sphere batch and exact checks of all it flags would give; `exact` counts the exact checks.
+constexpr std::size_t kMaxSearch = 16;
+template <class ExactCollides>
+bool exactCollisionAmong(const SphereChecker& spheres, const JointVector* qs, std::size_t count,
+                         const ExactCollides& exactCollides, std::uint64_t& exact) {
+  std::array<bool, kMaxSearch> flagged{}, free{};
+  const std::size_t lanes = spheres.lanes();
+  std::size_t begin = 0;
+  while (begin < count) {
+    const std::size_t b = begin + spheres.findCollision(qs + begin, count - begin, flagged.data() + begin);
+    if (b == count) return false;
+    const std::size_t e = std::min(b + lanes, count);
+    for (std::size_t k = b; k < e; ++k) {
+      if (!flagged[k]) continue;
+      ++exact;
+      if (exactCollides(qs[k])) return true;
+    }
+    spheres.isValidBatch(qs + b, e - b, free.data() + b);
+    for (std::size_t k = b; k < e; ++k) {
+      if (free[k] || flagged[k]) continue;
+      ++exact;
+      if (exactCollides(qs[k])) return true;
+    }
+    begin = e;
+  }
+  return false;
+}
+
 }  // namespace
 
 ArmMotionValidator::ArmMotionValidator(const ob::SpaceInformationPtr& si, const std::array<double, kDof>& reach,
@@ -48,21 +80,15 @@ ArmMotionValidator::ArmMotionValidator(const ob::SpaceInformationPtr& si,
 bool ArmMotionValidator::rakedMotionValid(const ob::State* s1, const ob::State* s2, unsigned int n) const {
   constexpr std::size_t kBatch = 8;
   std::array<JointVector, kBatch> qs;
-  std::array<bool, kBatch> free{};
   const std::size_t lanes = std::min(kBatch, std::max<std::size_t>(1, spheres_->lanes()));
   std::size_t filled = 0;
   std::uint64_t exact = 0, checked = 0;
   ob::State* probe = si_->allocState();
+  const auto exactCollides = [this](const JointVector& q) { return !checker_->isValid(q); };
   // Checks the states gathered so far; false when one of them collides (as the exact checker judges it).
   const auto flush = [&]() {
-    spheres_->isValidBatch(qs.data(), filled, free.data());
     checked += filled;
-    bool ok = true;
-    for (std::size_t k = 0; ok && k < filled; ++k) {
-      if (free[k]) continue;
-      ++exact;
-      ok = checker_->isValid(qs[k]);
-    }
+    const bool ok = !exactCollisionAmong(*spheres_, qs.data(), filled, exactCollides, exact);
     filled = 0;
     return ok;
   };
@@ -90,8 +116,8 @@ bool ArmMotionValidator::rakedMotionValid(const ob::State* s1, const ob::State* 
 
 bool ArmMotionValidator::collidesAtSphereProbes(const ob::State* s1, const ob::State* s2, unsigned int n) const {
   constexpr std::size_t kCount = sizeof(kProbes) / sizeof(kProbes[0]);
+  static_assert(kCount <= kMaxSearch);
   std::array<JointVector, kCount> qs;
-  std::array<bool, kCount> free{};
   std::size_t filled = 0;
   ob::State* probe = si_->allocState();
   unsigned int previous[kCount] = {};
@@ -103,14 +129,9 @@ bool ArmMotionValidator::collidesAtSphereProbes(const ob::State* s1, const ob::S
     qs[filled++] = toJointVector(probe);
   }
   si_->freeState(probe);
-  spheres_->isValidBatch(qs.data(), filled, free.data());
   std::uint64_t exact = 0;
-  bool hit = false;
-  for (std::size_t k = 0; !hit && k < filled; ++k) {
-    if (free[k]) continue;
-    ++exact;
-    hit = !checker_->isValid(qs[k]);
-  }
+  const bool hit = exactCollisionAmong(
+      *spheres_, qs.data(), filled, [this](const JointVector& q) { return !checker_->isValid(q); }, exact);
   raked_.fetch_add(filled, std::memory_order_relaxed);
   raked_exact_.fetch_add(exact, std::memory_order_relaxed);
   return hit;
@@ -245,19 +266,18 @@ bool ArmMotionValidator::collidesAtCoarseProbes(const ob::State* s1, const ob::S
 
 bool ArmMotionValidator::screenPolyline(const JointVector* points, std::size_t count) const {
   if (!spheres_ || count < 2) return true;
-  constexpr std::size_t kBatch = 16;
+  constexpr std::size_t kBatch = kMaxSearch;
   std::array<JointVector, kBatch> probes;
-  std::array<bool, kBatch> free{};
   std::size_t filled = 0;
   ob::State* scratch = si_->allocState();
+  const auto exactCollides = [&](const JointVector& q) {
+    fromJointVector(q, scratch);
+    return !si_->isValid(scratch);
+  };
+  std::uint64_t exact = 0;
   bool ok = true;
   const auto flush = [&]() {
-    spheres_->isValidBatch(probes.data(), filled, free.data());
-    for (std::size_t k = 0; ok && k < filled; ++k) {
-      if (free[k]) continue;
-      fromJointVector(probes[k], scratch);
-      ok = si_->isValid(scratch);
-    }
+    ok = ok && !exactCollisionAmong(*spheres_, probes.data(), filled, exactCollides, exact);
     filled = 0;
   };
   const auto add = [&](const JointVector& q) {

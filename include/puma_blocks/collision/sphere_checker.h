@@ -58,6 +58,13 @@ class SphereChecker {
   /// not depend on the kernel or on the batch a configuration shares. Allocation-free.
   void isValidBatch(const JointVector* qs, std::size_t count, bool* valid) const;
 
+  /// A search for a colliding configuration that stops at the first it finds: batches of lanes() run in order,
+  /// and the first with a colliding lane ends the search (and is itself cut short once one lane collides).
+  /// Returns count when isValid(qs[i]) holds for every i. Otherwise returns b, the start of that batch (a
+  /// multiple of lanes()): isValid holds for qs[0 .. b); for i in [b, min(b + lanes(), count)), colliding[i] is
+  /// true for at least one i, and only where isValid(qs[i]) is false (the others of the batch are undecided).
+  /// colliding[] is written in that range only. Allocation-free.
+  std::size_t findCollision(const JointVector* qs, std::size_t count, bool* colliding) const;
   /// The kernel in use (Scalar or Avx2).
   Kernel kernel() const;
   /// Configurations per batch of that kernel: 8 (AVX2) or 1.
