@@ -10,6 +10,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <memory>
 #include <random>
 #include <vector>
@@ -104,25 +105,29 @@ void BM_SphereSingle(benchmark::State& state) {
   perConfig(state, n);
 }
 
-// A search for one colliding state among eight (SphereChecker::findCollision, as the motion validator's probes
-// and the via-point screen send them): ns a configuration searched, to set beside BM_SphereBatch.
+// A search for one colliding state among eight (SphereChecker::findCollision with `certain`, as the motion
+// validator's probes and the via-point screen send them): ns a configuration searched, to set beside
+// BM_SphereBatch; `certain`: the share of searches that found a contact no exact check need confirm.
 void BM_SphereFind(benchmark::State& state) {
   const SphereChecker* c = kernel(state);
   if (!c) return;
   const auto& qs = fixture().sets[state.range(1)];
   constexpr std::size_t kSearch = 8;
-  bool flags[kSearch];
-  std::size_t i = 0, n = 0, found = 0, searches = 0;
+  bool flags[kSearch], certain[kSearch];
+  std::size_t i = 0, n = 0, found = 0, sure = 0, searches = 0;
   for (auto _ : state) {
-    const std::size_t b = c->findCollision(qs.data() + i, kSearch, flags);
+    const std::size_t b = c->findCollision(qs.data() + i, kSearch, flags, certain);
     benchmark::DoNotOptimize(flags);
+    benchmark::DoNotOptimize(certain);
     found += b < kSearch;
+    if (b < kSearch) sure += std::count(certain + b, certain + std::min(b + c->lanes(), kSearch), true) > 0;
     ++searches;
     i = (i + kSearch) % qs.size();
     n += kSearch;
   }
   state.SetLabel(std::string(kSetNames[state.range(1)]) + (state.range(0) ? " avx2" : " scalar"));
   state.counters["found"] = static_cast<double>(found) / static_cast<double>(searches);
+  state.counters["certain"] = static_cast<double>(sure) / static_cast<double>(searches);
   perConfig(state, n);
 }
 

@@ -139,10 +139,12 @@ std::vector<JointVector> randomStates(std::size_t n, std::uint64_t seed) {
   return qs;
 }
 
+// Also findCollision's `certain` on each state alone: certain must mean FCL collides (the other way round from
+// the spheres' guarantee); the rate at which it spares the exact check of a colliding state is reported.
 TEST(SphereChecker, NeverFreeWhereTheExactCheckerCollides) {
   constexpr std::size_t kTotal = 1'000'000;
   const std::size_t per_case = kTotal / cases().size() + 1;
-  std::size_t checked = 0, violations = 0, fcl_free = 0, false_alarms = 0;
+  std::size_t checked = 0, violations = 0, fcl_free = 0, false_alarms = 0, certain_total = 0, wrong_certain = 0;
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < cases().size(); ++k) {
     const Case& c = cases()[k];
@@ -151,7 +153,7 @@ TEST(SphereChecker, NeverFreeWhereTheExactCheckerCollides) {
     const std::vector<JointVector> qs = randomStates(per_case, 1000 + k);
     std::unique_ptr<bool[]> valid(new bool[qs.size()]);
     spheres.isValidBatch(qs.data(), qs.size(), valid.get());
-    std::size_t case_free = 0, case_alarms = 0, case_violations = 0;
+    std::size_t case_free = 0, case_alarms = 0, case_violations = 0, case_certain = 0;
     for (std::size_t i = 0; i < qs.size(); ++i) {
       const bool free = exact.isValid(qs[i]);
       case_free += free;
@@ -160,20 +162,59 @@ TEST(SphereChecker, NeverFreeWhereTheExactCheckerCollides) {
         ++case_violations;
         ADD_FAILURE() << describe(c) << ": spheres free, FCL colliding at state " << i;
       }
+      bool flagged = false, certain = false;
+      const bool found = spheres.findCollision(&qs[i], 1, &flagged, &certain) == 0;
+      if (found != !valid[i]) ADD_FAILURE() << describe(c) << ": findCollision and isValidBatch differ at " << i;
+      case_certain += found && certain;
+      if (found && certain && free) {
+        ++wrong_certain;
+        ADD_FAILURE() << describe(c) << ": certain contact where FCL finds none at state " << i;
+      }
     }
-    std::printf("%-40s states %zu  FCL-free %5.1f%%  sphere false alarms %5.2f%% of FCL-free  violations %zu\n",
+    std::printf("%-40s states %zu  FCL-free %5.1f%%  sphere false alarms %5.2f%% of FCL-free  certain %5.1f%% of "
+                "FCL-colliding  violations %zu\n",
                 describe(c).c_str(), qs.size(), 100.0 * case_free / qs.size(),
-                case_free ? 100.0 * case_alarms / case_free : 0.0, case_violations);
+                case_free ? 100.0 * case_alarms / case_free : 0.0,
+                100.0 * case_certain / std::max<std::size_t>(1, qs.size() - case_free), case_violations);
     checked += qs.size();
     fcl_free += case_free;
     false_alarms += case_alarms;
     violations += case_violations;
+    certain_total += case_certain;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("total: %zu states, %zu FCL-free, false-alarm rate %.3f%% of FCL-free, %zu violations, %.1f s\n",
-              checked, fcl_free, 100.0 * false_alarms / fcl_free, violations, seconds);
+  std::printf("total: %zu states, %zu FCL-free, false-alarm rate %.3f%% of FCL-free, %zu violations, certain %.1f%% "
+              "of FCL-colliding, %.1f s\n",
+              checked, fcl_free, 100.0 * false_alarms / fcl_free, violations,
+              100.0 * certain_total / (checked - fcl_free), seconds);
   EXPECT_GE(checked, kTotal);
   EXPECT_EQ(violations, 0u);
+  EXPECT_EQ(wrong_certain, 0u);
+  // Not a bound on quality, a sign the test has teeth: most random collisions are deep.
+  EXPECT_GT(certain_total, (checked - fcl_free) / 4);
+}
+
+// `certain` claims a contact kCertainDepth deep: with the objects' padding 0.9 mm thinner FCL must still find one.
+TEST(SphereChecker, CertainContactsAreDeep) {
+  for (const bool holding : {false, true}) {
+    const Case c{"seed-5-two-stacks", holding, 0.005};
+    const CollisionChecker exact = checkerFor(c);
+    const CollisionChecker thinner = checkerFor({c.scene, c.holding, c.padding - 0.9 * SphereChecker::kCertainDepth});
+    const SphereChecker spheres(exact);
+    const std::vector<JointVector> qs = randomStates(100'000, 555 + holding);
+    std::size_t certain_count = 0, shallow = 0;
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      bool flagged = false, certain = false;
+      if (spheres.findCollision(&qs[i], 1, &flagged, &certain) != 0 || !certain) continue;
+      ++certain_count;
+      if (thinner.isValid(qs[i])) {
+        ++shallow;
+        ADD_FAILURE() << describe(c) << ": certain, but free with the padding 0.9 mm thinner, state " << i;
+      }
+    }
+    EXPECT_EQ(shallow, 0u);
+    EXPECT_GT(certain_count, 5'000u) << describe(c);
+  }
 }
 
 TEST(SphereChecker, KernelsSingleAndBatchedCallsAgree) {
@@ -204,6 +245,18 @@ TEST(SphereChecker, KernelsSingleAndBatchedCallsAgree) {
     EXPECT_EQ(single, 0u) << describe(c);
     EXPECT_GT(free, 0u) << describe(c);
     EXPECT_FALSE(a[5] || a[6] || a[7] || b[5] || b[6] || b[7]);
+    // A search of one state is decided in full by either kernel (AVX2 fills its lanes with copies of it), so
+    // the two agree on it, `certain` too.
+    std::size_t search_differ = 0, certain_found = 0;
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      bool fa = false, ca = false, fb = false, cb = false;
+      const bool found_a = scalar.findCollision(&qs[i], 1, &fa, &ca) == 0;
+      const bool found_b = avx2.findCollision(&qs[i], 1, &fb, &cb) == 0;
+      search_differ += found_a != found_b || found_a != !a[i] || (found_a && (fa != fb || ca != cb));
+      certain_found += found_a && ca;
+    }
+    EXPECT_EQ(search_differ, 0u) << describe(c);
+    EXPECT_GT(certain_found, 0u) << describe(c);
     // Batches that start and end anywhere (the tail batch padded) give the same answers.
     for (std::size_t begin : {1u, 3u, 9u}) {
       const std::size_t n = 21;

@@ -70,6 +70,12 @@ struct SphereShape {
   float box_half[3] = {0, 0, 0};  // half edges of the box holding the primitive (its frame), plus kRounding
   bool turned = false;   // its own frame is turned from its link's: by `rotation` (row major)
   float rotation[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  // Three spheres inside the primitive, for SphereChecker::findCollision's `certain`: radius inner_radius, centred
+  // on its centre and inner_offset either way along its own axis inner_axis (one when the offset is 0). Denser
+  // spheres along the long links found no more certain contacts on seed-5.
+  float inner_radius = 0.0f;
+  float inner_offset = 0.0f;
+  int inner_axis = 0;
 };
 
 // A self pair: the spheres of one shape against the exact other shape (the one with the smaller bound gives the
@@ -115,6 +121,12 @@ inline bool usable(const JointVector& q) {
   return ok;
 }
 
+// GCC 12 auto-vectorises the plain-float kernel and, in the instance that looks for certain contacts
+// (collides<true, true>), emits an aligned SSE load (movaps) at an address 8 bytes off alignment inside the
+// stack array of link frames: a crash on the first call (bench_sphere_checker's BM_SphereFind/0). One lane has
+// nothing to gain from vectors, so this kernel is compiled without them.
+#pragma GCC push_options
+#pragma GCC optimize("no-tree-vectorize")
 namespace scalar {
 struct Ops {
   using F = float;
@@ -153,6 +165,7 @@ struct Ops {
 };
 #include "sphere_kernel.inc"
 }  // namespace scalar
+#pragma GCC pop_options
 
 #pragma GCC push_options
 #pragma GCC target("avx2")
@@ -207,7 +220,7 @@ struct Ops {
 #pragma GCC pop_options
 
 using BatchKernel = void (*)(const SphereModel&, const JointVector*, std::size_t, bool*);
-using FindKernel = std::size_t (*)(const SphereModel&, const JointVector*, std::size_t, bool*);
+using FindKernel = std::size_t (*)(const SphereModel&, const JointVector*, std::size_t, bool*, bool*);
 
 void storeMatrix(const Eigen::Matrix3d& r, float* out) {
   for (int i = 0; i < 3; ++i)
@@ -327,6 +340,17 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
     if (ms.primitive.type == Geometry::Type::Sphere) s.exact.rounding = static_cast<float>(ms.primitive.size.x());
     else storeVector(halfExtent(ms.primitive), s.exact.half);
     storeVector(halfExtent(ms.primitive) + Eigen::Vector3d::Constant(kRounding), s.box_half);
+    {
+      // The thinnest half edge is the radius; slid along the longest axis to its ends less that radius, the
+      // sphere stays inside a box, and inside a cylinder either way up (halfExtent gives it radius, radius,
+      // half length).
+      const Eigen::Vector3d half = halfExtent(ms.primitive);
+      Eigen::Index longest = 0;
+      half.maxCoeff(&longest);
+      s.inner_radius = static_cast<float>(half.minCoeff());
+      s.inner_offset = static_cast<float>(half[longest] - half.minCoeff());
+      s.inner_axis = static_cast<int>(longest);
+    }
     s.turned = ms.origin_turned;
     storeMatrix(ms.origin.linear(), s.rotation);
     s.world_begin = static_cast<std::uint32_t>(m.world.size());
@@ -392,12 +416,15 @@ void SphereChecker::isValidBatch(const JointVector* qs, std::size_t count, bool*
   impl_->run(impl_->model, qs, count, valid);
 }
 
-std::size_t SphereChecker::findCollision(const JointVector* qs, std::size_t count, bool* colliding) const {
+std::size_t SphereChecker::findCollision(const JointVector* qs, std::size_t count, bool* colliding,
+                                        bool* certain) const {
   if (impl_->static_collision) {
-    if (count > 0) std::fill(colliding, colliding + std::min(count, lanes()), true);
+    // The CollisionChecker calls every configuration colliding then.
+    std::fill(colliding, colliding + std::min(count, lanes()), true);
+    if (certain) std::fill(certain, certain + std::min(count, lanes()), true);
     return 0;
   }
-  return impl_->find(impl_->model, qs, count, colliding);
+  return impl_->find(impl_->model, qs, count, colliding, certain);
 }
 
 SphereChecker::Kernel SphereChecker::kernel() const { return impl_->kernel; }

@@ -157,11 +157,31 @@ inline void groupCentres(const SphereModel& m, const Frame* frames, const Sphere
   for (std::uint32_t i = g.begin; i < g.end; ++i) transform(f, m.spheres[i].centre, out[i - s.sphere_begin]);
 }
 
+// Whether one of shape s's inner spheres (centre c, axes rot) reaches kCertainDepth into object o grown by its
+// padding: then the shape itself does, and the exact checker finds the contact.
+inline M innerDeep(const F* c, const F* rot, const SphereShape& s, const SphereObject& o) {
+  const float reach = s.inner_radius + o.padding - static_cast<float>(SphereChecker::kMargin + SphereChecker::kCertainDepth);
+  if (reach <= 0.0f) return Ops::none();
+  M deep = near(c, o, reach);
+  if (s.inner_offset == 0.0f) return deep;
+  const int a = s.inner_axis;
+  for (const float along : {s.inner_offset, -s.inner_offset}) {
+    const F t = Ops::set(along);
+    const F p[3] = {Ops::add(c[0], Ops::mul(rot[a], t)), Ops::add(c[1], Ops::mul(rot[3 + a], t)),
+                    Ops::add(c[2], Ops::mul(rot[6 + a], t))};
+    deep = Ops::either(deep, near(p, o, reach));
+  }
+  return deep;
+}
+
 // The answers for W configurations: bit l of the result set when configuration l collides (spheres). With
 // kStopAtAny it returns as soon as some lane is found colliding: the lanes set then collide, the others are
-// undecided. A search for a colliding state needs no more, and most batches it sends collide.
-template <bool kStopAtAny = false>
-inline M collides(const SphereModel& m, const double (*q)[W]) {
+// undecided. A search for a colliding state needs no more, and most batches it sends collide. With kCertain
+// (and kStopAtAny) it goes on until some lane is certain, where a shape's inner spheres reach deep into a world
+// object (innerDeep), or the world is done; `certain` gets those lanes.
+template <bool kStopAtAny = false, bool kCertain = false>
+inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullptr) {
+  static_assert(kStopAtAny || !kCertain, "certain lanes are a search's");
   // Forward kinematics of the frames the shapes hang from, W configurations at once.
   F sq[kDof], cq[kDof];
   for (std::size_t j = 0; j < kDof; ++j) sinCos(q[j], sq[j], cq[j]);
@@ -215,6 +235,10 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
 
   F a[collision_detail::kMaxSpheresPerShape][3];
   M hit = Ops::none();
+  // Lanes no further test can change: those hit, or with kCertain those certain (`sure`), since a lane hit
+  // where the contact is shallow may still reach deep into another object.
+  M sure = Ops::none();
+  M& done = kCertain ? sure : hit;
   // The shapes against the world.
   for (std::size_t i = 0; i < m.shapes.size(); ++i) {
     const SphereShape& s = m.shapes[i];
@@ -227,11 +251,11 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
     F group_centre[collision_detail::kMaxSpheresPerShape][3];
     for (std::uint32_t k = s.world_begin; k < s.world_end; ++k) {
       const SphereObject& o = m.objects[m.world[k]];
-      if (o.clustered && !Ops::any(Ops::butNot(cluster, hit))) continue;
+      if (o.clustered && !Ops::any(Ops::butNot(cluster, done))) continue;
       // The bounding sphere against the object's bounding box (a cylinder's too: no square root here).
       M bound = near(centre[i], o, s.bound + o.padding, true);
       if (o.clustered) bound = Ops::both(bound, cluster);
-      if (!Ops::any(Ops::butNot(bound, hit))) continue;
+      if (!Ops::any(Ops::butNot(bound, done))) continue;
       // The shape's own box (turned), through its world bounding box, against the object's box: much tighter
       // than the bounding sphere for the long links.
       if (!boxed) {
@@ -239,9 +263,9 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
         boxed = true;
       }
       bound = Ops::both(bound, boxesNear(centre[i], extent, o));
-      if (!Ops::any(Ops::butNot(bound, hit))) continue;
+      if (!Ops::any(Ops::butNot(bound, done))) continue;
       bound = Ops::both(bound, turnedBoxNear(centre[i], rot, s, o));
-      if (!Ops::any(Ops::butNot(bound, hit))) continue;
+      if (!Ops::any(Ops::butNot(bound, done))) continue;
       M spheres = Ops::none();
       for (std::uint32_t gi = s.group_begin; gi < s.group_end; ++gi) {
         const SphereGroup& g = m.groups[gi];
@@ -251,7 +275,7 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
           if (!(group_placed & bit)) transform(frames[s.frame], g.centre, group_centre[gi - s.group_begin]);
           group_placed |= bit;
           gate = Ops::both(bound, near(group_centre[gi - s.group_begin], o, g.radius + o.padding, true));
-          if (!Ops::any(Ops::butNot(gate, hit))) continue;
+          if (!Ops::any(Ops::butNot(gate, done))) continue;
         }
         if (!(placed & bit)) groupCentres(m, frames, s, g, a);
         placed |= bit;
@@ -261,8 +285,16 @@ inline M collides(const SphereModel& m, const double (*q)[W]) {
         spheres = Ops::either(spheres, Ops::both(gate, touch));
       }
       hit = Ops::either(hit, spheres);
-      if (kStopAtAny ? Ops::any(hit) : Ops::all(hit)) return hit;
+      if (kCertain && Ops::any(spheres)) sure = Ops::either(sure, Ops::both(spheres, innerDeep(centre[i], rot, s, o)));
+      if (kStopAtAny ? Ops::any(done) : Ops::all(done)) {
+        if (kCertain) *certain = sure;
+        return hit;
+      }
     }
+  }
+  if (kCertain) {
+    *certain = sure;
+    if (Ops::any(hit)) return hit;  // self contacts are never certain: the lanes hit are the answer
   }
   // The self pairs: one shape's spheres, moved into the other's frame, against it; where they touch, the other
   // shape's spheres against the first. Each test holds every real contact, so both must report one.
@@ -351,15 +383,21 @@ inline void validBatch(const SphereModel& m, const JointVector* qs, std::size_t 
 }
 
 // SphereChecker::findCollision: the first batch with a colliding lane, and some of its colliding lanes.
-inline std::size_t findCollision(const SphereModel& m, const JointVector* qs, std::size_t count, bool* colliding) {
+inline std::size_t findCollision(const SphereModel& m, const JointVector* qs, std::size_t count, bool* colliding,
+                                 bool* certain) {
   for (std::size_t begin = 0; begin < count; begin += W) {
     const std::size_t n = std::min(W, count - begin);
     double q[kDof][W];
     bool ok[W];
     const bool unusable = loadBatch(qs + begin, n, q, ok) > 0;
-    const M hit = unusable ? Ops::none() : collides<true>(m, q);
+    M deep = Ops::none();
+    const M hit = unusable ? Ops::none() : certain ? collides<true, true>(m, q, &deep) : collides<true>(m, q);
     if (!unusable && !Ops::any(hit)) continue;
-    for (std::size_t l = 0; l < n; ++l) colliding[begin + l] = !ok[l] || Ops::lane(hit, l);
+    for (std::size_t l = 0; l < n; ++l) {
+      colliding[begin + l] = !ok[l] || Ops::lane(hit, l);
+      // An unusable configuration is not finite or too large: the exact checker rejects the first kind only.
+      if (certain) certain[begin + l] = ok[l] && Ops::lane(deep, l);
+    }
     return begin;
   }
   return count;

@@ -29,7 +29,7 @@ constexpr unsigned int kRakedStates = 256;
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 
 // Whether some qs[i] (count <= kMaxSearch) collides as `exactCollides` judges it, asking it only about states the
-// spheres call colliding. The spheres stop at the first they find (SphereChecker::findCollision): most batches
+// spheres call colliding and not certainly so (an inner sphere deep in a world object). The spheres stop at the first they find (SphereChecker::findCollision): most batches
 // these searches send collide, and one confirmed state settles them. Where the spheres found only false alarms,
 // the rest of that batch gets its full sphere answers and the search goes on after it. The answer is the one a
 // full sphere batch and exact checks of all it flags would give; `exact` counts the exact checks.
@@ -37,13 +37,16 @@ constexpr std::size_t kMaxSearch = 16;
 template <class ExactCollides>
 bool exactCollisionAmong(const SphereChecker& spheres, const JointVector* qs, std::size_t count,
                          const ExactCollides& exactCollides, std::uint64_t& exact) {
-  std::array<bool, kMaxSearch> flagged{}, free{};
+  std::array<bool, kMaxSearch> flagged{}, certain{}, free{};
   const std::size_t lanes = spheres.lanes();
   std::size_t begin = 0;
   while (begin < count) {
-    const std::size_t b = begin + spheres.findCollision(qs + begin, count - begin, flagged.data() + begin);
+    const std::size_t b =
+        begin + spheres.findCollision(qs + begin, count - begin, flagged.data() + begin, certain.data() + begin);
     if (b == count) return false;
     const std::size_t e = std::min(b + lanes, count);
+    for (std::size_t k = b; k < e; ++k)
+      if (certain[k]) return true;
     for (std::size_t k = b; k < e; ++k) {
       if (!flagged[k]) continue;
       ++exact;

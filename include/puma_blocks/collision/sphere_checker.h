@@ -44,6 +44,9 @@ class SphereChecker {
   /// Added to every distance threshold, metres: covers float rounding of the forward kinematics and tests
   /// (well under 1e-5 m for the Puma's reach) and libccd's tolerance in the exact checker.
   static constexpr double kMargin = 5e-5;
+  /// How deep an inner sphere must reach into a padded world object for findCollision to call the contact
+  /// certain, metres: far beyond float rounding and libccd's tolerance, so that the exact checker agrees.
+  static constexpr double kCertainDepth = 1e-3;
 
   explicit SphereChecker(const CollisionChecker& checker, Kernel kernel = Kernel::Auto);
   ~SphereChecker();
@@ -63,8 +66,11 @@ class SphereChecker {
   /// Returns count when isValid(qs[i]) holds for every i. Otherwise returns b, the start of that batch (a
   /// multiple of lanes()): isValid holds for qs[0 .. b); for i in [b, min(b + lanes(), count)), colliding[i] is
   /// true for at least one i, and only where isValid(qs[i]) is false (the others of the batch are undecided).
-  /// colliding[] is written in that range only. Allocation-free.
-  std::size_t findCollision(const JointVector* qs, std::size_t count, bool* colliding) const;
+  /// colliding[] is written in that range only. When `certain` is given, it is written in the same range: true
+  /// only where CollisionChecker::isValid(qs[i]) is false too, because a sphere inside one of the arm's shapes
+  /// (or the held block) reaches kCertainDepth into a world object grown by its padding; so a caller needs no
+  /// exact check to reject those. Allocation-free.
+  std::size_t findCollision(const JointVector* qs, std::size_t count, bool* colliding, bool* certain = nullptr) const;
   /// The kernel in use (Scalar or Avx2).
   Kernel kernel() const;
   /// Configurations per batch of that kernel: 8 (AVX2) or 1.
