@@ -154,6 +154,12 @@ TEST(CollisionAllocation, TheSphereCheckerAllocatesNothing) {
       volatile bool sink = false;
       EXPECT_EQ(allocationsDuring([&] { for (const JointVector& q : qs) sink = spheres.isValid(q); }), 0);
       EXPECT_EQ(allocationsDuring([&] { spheres.isValidBatch(qs.data(), qs.size(), valid.get()); }), 0);
+      const std::unique_ptr<bool[]> certain(new bool[qs.size()]);
+      EXPECT_EQ(allocationsDuring([&] {
+                  for (std::size_t i = 0; i + 16 <= qs.size(); i += 16)
+                    sink = spheres.findCollision(qs.data() + i, 16, valid.get() + i, certain.get() + i) < 16;
+                }),
+                0);
     }
   }
 }

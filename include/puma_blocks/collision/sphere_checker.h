@@ -32,7 +32,7 @@ namespace puma_blocks {
 /// colliding configuration into a free one. World objects must be axis-aligned boxes or upright cylinders in
 /// the world frame (as scenarios have them); other scenes throw InputError at construction.
 ///
-/// Thread safety: const members may be called concurrently. isValid and isValidBatch allocate nothing.
+/// Thread safety: const members may be called concurrently. isValid, isValidBatch and findCollision allocate nothing.
 class SphereChecker {
  public:
   /// Which kernel runs the batches.
