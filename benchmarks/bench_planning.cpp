@@ -53,10 +53,11 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-void acrossWall(benchmark::State& state, const std::string& planner) {
+void acrossWall(benchmark::State& state, const std::string& planner, StateChecker checker = StateChecker::Fcl) {
   const Fixture& f = fixture();
   PlanOptions options;
   options.planner = planner;
+  options.checker = checker;
   options.time_limit = 5.0;
   std::vector<double> times, checks, bounds, motions;
   double solved = 0.0, length = 0.0;
@@ -84,8 +85,11 @@ void acrossWall(benchmark::State& state, const std::string& planner) {
 
 void BM_AcrossWallRRTConnect(benchmark::State& state) { acrossWall(state, "rrtconnect"); }
 void BM_AcrossWallRRT(benchmark::State& state) { acrossWall(state, "rrt"); }
+// The same with the sphere model raking the motions (`--checker spheres`, the command line's default).
+void BM_AcrossWallRRTConnectSpheres(benchmark::State& state) { acrossWall(state, "rrtconnect", StateChecker::Spheres); }
 
 BENCHMARK(BM_AcrossWallRRTConnect)->UseManualTime()->Iterations(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AcrossWallRRTConnectSpheres)->UseManualTime()->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AcrossWallRRT)->UseManualTime()->Iterations(50)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -16,6 +18,7 @@
 #include "../src/collision/sphere_model.h"
 #include "puma_blocks/collision/sphere_checker.h"
 #include "puma_blocks/common/data_paths.h"
+#include "puma_blocks/common/input_error.h"
 #include "test_collision_support.h"
 
 
@@ -215,6 +218,61 @@ TEST(SphereChecker, CertainContactsAreDeep) {
     EXPECT_EQ(shallow, 0u);
     EXPECT_GT(certain_count, 5'000u) << describe(c);
   }
+}
+
+// inflated(delta) free at q means free wherever no point has moved more than delta: checked at configurations
+// moved exactly that far by the joints' reach bound, in random directions, on both kernels.
+TEST(SphereChecker, InflatedFreeHoldsWithinItsDelta) {
+  std::size_t checked = 0, violations = 0;
+  for (const Case& c : {Case{"seed-5-two-stacks", true, 0.005}, Case{"seed-4-one-stack", false, 0.0}}) {
+    const CollisionChecker exact = checkerFor(c);
+    const std::array<double, kDof>& reach = exact.jointReach();
+    for (const double delta : {0.005, 0.02}) {
+      for (const SphereChecker::Kernel kernel : {SphereChecker::Kernel::Scalar, SphereChecker::Kernel::Auto}) {
+        const SphereChecker inflated = SphereChecker(exact, kernel).inflated(delta);
+        std::mt19937_64 rng(99);
+        std::normal_distribution<double> normal(0.0, 1.0);
+        const std::vector<JointVector> qs = randomStates(kernel == SphereChecker::Kernel::Scalar ? 20'000 : 60'000, 31);
+        std::unique_ptr<bool[]> free(new bool[qs.size()]);
+        inflated.isValidBatch(qs.data(), qs.size(), free.get());
+        for (std::size_t i = 0; i < qs.size(); ++i) {
+          if (!free[i]) {
+            // Its contacts are grown ones, never certain.
+            bool flagged = false, certain = true;
+            EXPECT_EQ(inflated.findCollision(&qs[i], 1, &flagged, &certain), 0u);
+            EXPECT_FALSE(certain);
+            continue;
+          }
+          JointVector step{};
+          double sweep = 0.0;
+          for (std::size_t j = 0; j < kDof; ++j) {
+            step[j] = normal(rng);
+            sweep += std::abs(step[j]) * reach[j];
+          }
+          JointVector moved = qs[i];
+          for (std::size_t j = 0; j < kDof; ++j) moved[j] += step[j] * delta / sweep;
+          ++checked;
+          if (!exact.isValid(moved)) {
+            ++violations;
+            ADD_FAILURE() << describe(c) << " delta " << delta << ": inflated free, FCL colliding " << delta
+                          << " m away, state " << i;
+          }
+          bool flagged = false, certain = true;
+          const bool found = inflated.findCollision(&qs[i], 1, &flagged, &certain) == 0;
+          EXPECT_FALSE(found) << "isValidBatch called it free";
+        }
+      }
+    }
+  }
+  EXPECT_EQ(violations, 0u);
+  EXPECT_GT(checked, 100'000u);
+}
+
+TEST(SphereChecker, InflatedRejectsABadDelta) {
+  const CollisionChecker exact = checkerFor({"seed-5-two-stacks", false, 0.0});
+  const SphereChecker spheres(exact);
+  EXPECT_THROW(spheres.inflated(-0.001), InputError);
+  EXPECT_THROW(spheres.inflated(std::numeric_limits<double>::quiet_NaN()), InputError);
 }
 
 TEST(SphereChecker, KernelsSingleAndBatchedCallsAgree) {

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "checker_impl.h"
@@ -98,6 +100,7 @@ struct SphereModel {
   std::vector<std::uint16_t> world;  // object indices, grouped by shape
   std::vector<SelfPair> self;
   std::vector<std::shared_ptr<const checker_detail::JointAngleTable>> tables;  // what SelfPair::apart points into
+  float inflation = 0.0f;  // SphereChecker::inflated's delta: the paddings are grown by it
 };
 
 // The kernel skips a pair where its table says apart by the self padding plus the table's margin; the
@@ -398,6 +401,26 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
   impl_->find = kernel == Kernel::Avx2 ? &avx2::findCollision : &scalar::findCollision;
 }
 
+SphereChecker::SphereChecker(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+SphereChecker SphereChecker::inflated(double delta) const {
+  auto impl = std::make_unique<Impl>(*impl_);
+  SphereModel& m = impl->model;
+  if (!(std::isfinite(delta) && delta >= 0.0))
+    throw InputError("SphereChecker", "inflated", "delta is " + std::to_string(delta) + "; expected a distance >= 0");
+  // Rounded up, so that the float paddings grow by no less than delta.
+  const float d = std::nextafter(static_cast<float>(delta), std::numeric_limits<float>::infinity());
+  m.inflation += d;
+  for (SphereObject& o : m.objects) o.padding += d;
+  for (SphereShape& s : m.shapes)
+    for (float& h : s.cluster.half) h += d;
+  for (SelfPair& p : m.self) {
+    p.padding += 2.0f * d;
+    p.apart = nullptr;
+  }
+  return SphereChecker(std::move(impl));
+}
+
 SphereChecker::~SphereChecker() = default;
 SphereChecker::SphereChecker(SphereChecker&&) noexcept = default;
 SphereChecker& SphereChecker::operator=(SphereChecker&&) noexcept = default;
@@ -423,6 +446,12 @@ std::size_t SphereChecker::findCollision(const JointVector* qs, std::size_t coun
     std::fill(colliding, colliding + std::min(count, lanes()), true);
     if (certain) std::fill(certain, certain + std::min(count, lanes()), true);
     return 0;
+  }
+  // An inflated model's contacts are not the checker's: none is certain.
+  if (certain && impl_->model.inflation > 0.0f) {
+    const std::size_t b = impl_->find(impl_->model, qs, count, colliding, nullptr);
+    std::fill(certain + b, certain + std::min(b + lanes(), count), false);
+    return b;
   }
   return impl_->find(impl_->model, qs, count, colliding, certain);
 }

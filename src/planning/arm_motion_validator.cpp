@@ -26,6 +26,13 @@ constexpr double kProbes[] = {0.75, 0.5, 0.875, 1.0, 0.25, 0.625, 0.375, 0.125};
 // 64, 256 and 1024 gave solve's planning 81-117, 110-117, 92-99 and 82-100 ms, RRTConnect across the wall 3.6-3.9,
 // 3.6-4.4, 3.6-3.9 and 6.7-6.9 ms (FCL alone: 139-157 and 3.5-4.0 ms).
 constexpr unsigned int kRakedStates = 256;
+// Before raking, every third state (s1 among them) with the spheres grown by one step's reach (5 mm by default):
+// each state of the motion is within one step of one of them, so where all of those are free, all states are.
+// Most motions the planners' shortening tries are free, and this checks a third of their states. Measured on
+// seed-5's solve (callgrind, instructions): strides 2, 3, 4, 5, 6 (growth 1, 1, 2, 2, 3 steps) gave 439.7, 430.5,
+// 435.6, 432.8 and 459.1 M against 460.9 M without.
+constexpr unsigned int kCoarseStride = 3;
+constexpr unsigned int kCoarseReach = kCoarseStride / 2;  // steps
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 
 // Whether some qs[i] (count <= kMaxSearch) collides as `exactCollides` judges it, asking it only about states the
@@ -78,6 +85,7 @@ ArmMotionValidator::ArmMotionValidator(const ob::SpaceInformationPtr& si,
                                        std::shared_ptr<const SphereChecker> spheres, double max_step)
     : ArmMotionValidator(si, std::move(checker), max_step) {
   spheres_ = std::move(spheres);
+  if (spheres_) coarse_ = std::make_shared<const SphereChecker>(spheres_->inflated(kCoarseReach * max_step_));
 }
 
 bool ArmMotionValidator::rakedMotionValid(const ob::State* s1, const ob::State* s2, unsigned int n) const {
@@ -100,6 +108,10 @@ bool ArmMotionValidator::rakedMotionValid(const ob::State* s1, const ob::State* 
     qs[filled++] = toJointVector(probe);
     return filled < lanes || flush();
   };
+  if (coarseFree(s1, s2, n)) {
+    si_->freeState(probe);
+    return true;
+  }
   // Coarse to fine: s2, then every state at a multiple of 2^k not yet taken, for k falling to 0.
   unsigned int top = 1;
   while (top * 2 <= n) top *= 2;
@@ -115,6 +127,27 @@ bool ArmMotionValidator::rakedMotionValid(const ob::State* s1, const ob::State* 
   raked_.fetch_add(checked, std::memory_order_relaxed);
   raked_exact_.fetch_add(exact, std::memory_order_relaxed);
   return valid;
+}
+
+bool ArmMotionValidator::coarseFree(const ob::State* s1, const ob::State* s2, unsigned int n) const {
+  std::array<JointVector, kMaxSearch> qs;
+  std::array<bool, kMaxSearch> free{};
+  const JointVector a = toJointVector(s1), b = toJointVector(s2);
+  std::size_t filled = 0;
+  const auto flush = [&]() {
+    coarse_->isValidBatch(qs.data(), filled, free.data());
+    const bool ok = std::all_of(free.begin(), free.begin() + static_cast<std::ptrdiff_t>(filled), [](bool f) { return f; });
+    filled = 0;
+    return ok;
+  };
+  // States i / n as the raking interpolates them (RealVectorStateSpace::interpolate).
+  for (unsigned int i = 0;; i = std::min(i + kCoarseStride, n)) {
+    const double t = static_cast<double>(i) / n;
+    for (std::size_t j = 0; j < kDof; ++j) qs[filled][j] = a[j] + (b[j] - a[j]) * t;
+    ++filled;
+    if ((filled == kMaxSearch || i == n) && !flush()) return false;
+    if (i == n) return true;
+  }
 }
 
 bool ArmMotionValidator::collidesAtSphereProbes(const ob::State* s1, const ob::State* s2, unsigned int n) const {

@@ -71,6 +71,10 @@ class SphereChecker {
   /// (or the held block) reaches kCertainDepth into a world object grown by its padding; so a caller needs no
   /// exact check to reject those. Allocation-free.
   std::size_t findCollision(const JointVector* qs, std::size_t count, bool* colliding, bool* certain = nullptr) const;
+  /// This checker with every object's padding grown by `delta` metres and the self padding by 2 delta (the
+  /// joint-angle tables left out): where it calls a configuration free, every configuration at which no point
+  /// of the arm or the held block lies more than `delta` from where it is here is free.
+  SphereChecker inflated(double delta) const;
   /// The kernel in use (Scalar or Avx2).
   Kernel kernel() const;
   /// Configurations per batch of that kernel: 8 (AVX2) or 1.
@@ -82,6 +86,7 @@ class SphereChecker {
 
  private:
   struct Impl;
+  explicit SphereChecker(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -95,6 +95,9 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   bool collidesAtCoarseProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
   // The coarse probes' states in one sphere batch, those the spheres call colliding confirmed exactly.
   bool collidesAtSphereProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
+  // True when every kCoarseStride-th state of s1 -> s2 (s1 and s2 among them) is free for coarse_: then states
+  // 1..n all are, for the exact checker too. False says nothing.
+  bool coarseFree(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
   // Raked checking of states 1..n of s1 -> s2 with the sphere model (see the constructor).
   bool rakedMotionValid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
 
@@ -102,6 +105,7 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   double max_step_;
   std::shared_ptr<const CollisionChecker> checker_;  // null: check every state
   std::shared_ptr<const SphereChecker> spheres_;     // non-null: raked checking
+  std::shared_ptr<const SphereChecker> coarse_;      // spheres_ inflated by kCoarseReach steps (coarseFree)
   mutable std::atomic<std::uint64_t> checks_{0};
   mutable std::atomic<std::uint64_t> displacement_queries_{0};
   mutable std::atomic<std::uint64_t> skipped_{0};
