@@ -122,6 +122,7 @@ struct ShapeCentre {
 struct WorldTest {
   std::size_t shape = 0;
   std::size_t begin = 0, end = 0;  // its world pairs
+  std::size_t blocks = 0;          // its first pair with a block: the blocks come last (end when none)
   double radius2 = 0.0;
   Eigen::Vector3d half = Eigen::Vector3d::Zero();  // of the box holding the shape, in its own frame
 };
@@ -237,9 +238,12 @@ struct CollisionChecker::Impl {
   std::vector<WorldShape> fixed_world;
   std::vector<Bounds> world_bounds;  // indexed like fixed_world
   std::vector<ShapePair> world_pairs;  // moving (not fixed) shape x world shape, grouped by moving shape
-  // world_pairs[world_range[i] .. world_range[i + 1]) are moving shape i's.
+  // world_pairs[world_range[i] .. world_range[i + 1]) are moving shape i's; those from block_start[i] on are
+  // with the blocks (the last world objects).
   std::vector<std::size_t> world_range;
+  std::vector<std::size_t> block_start;
   Bounds world_union;  // around every world object: one test rules a shape out of all of them
+  Bounds block_union;  // around every block (they stand together on the table): the same for the blocks
   std::vector<ShapePair> self_pairs;   // moving x moving
   std::vector<SelfPairMotion> self_motion;  // indexed like self_pairs
   std::vector<SelfPairTable> self_tables;   // indexed like self_pairs
@@ -330,6 +334,7 @@ struct CollisionChecker::Impl {
       Eigen::Matrix3d rotation;
       bool turned = false;  // rotation computed
       for (std::size_t k = t.begin; k < t.end; ++k) {
+        if (k == t.blocks && block_union.squaredDistance(c) > t.radius2) break;
         const ShapePair& p = world_pairs[k];
         if (world_bounds[p.b].squaredDistance(c) > t.radius2) continue;
         if (!turned) {

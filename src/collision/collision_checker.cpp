@@ -7,6 +7,7 @@
 #include "joint_angle_table.h"
 
 #include <limits>
+#include <stdexcept>
 
 namespace puma_blocks {
 
@@ -159,9 +160,15 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
   world_range.push_back(world_pairs.size());
   for (std::size_t i = 0; i < moving.size(); ++i) {
     centres.push_back({moving[i].origin.translation(), static_cast<std::size_t>(moving[i].frame)});
-    if (world_range[i] < world_range[i + 1])
-      world_tests.push_back({i, world_range[i], world_range[i + 1], moving[i].radius * moving[i].radius,
-                             halfExtent(moving[i].primitive)});
+    std::size_t blocks = world_range[i];
+    while (blocks < world_range[i + 1] && fixed_world[world_pairs[blocks].b].id.kind != ObjectId::Kind::Block) ++blocks;
+    for (std::size_t k = blocks; k < world_range[i + 1]; ++k)
+      if (fixed_world[world_pairs[k].b].id.kind != ObjectId::Kind::Block)
+        throw std::logic_error("CollisionChecker: the blocks must be the last world objects");
+    block_start.push_back(blocks);
+    if (world_range[i] == world_range[i + 1]) continue;
+    world_tests.push_back({i, world_range[i], world_range[i + 1], blocks, moving[i].radius * moving[i].radius,
+                           halfExtent(moving[i].primitive)});
   }
   for (const ShapePair& p : self_pairs) {
     const double r = moving[p.a].radius + moving[p.b].padded_radius;
@@ -174,6 +181,16 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
       hi = hi.cwiseMax(b.centre + b.half);
     }
     world_union = Bounds{0.5 * (lo + hi), 0.5 * (hi - lo)};
+  }
+  {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (std::size_t k = 0; k < fixed_world.size(); ++k) {
+      if (fixed_world[k].id.kind != ObjectId::Kind::Block) continue;
+      lo = lo.cwiseMin(world_bounds[k].centre - world_bounds[k].half);
+      hi = hi.cwiseMax(world_bounds[k].centre + world_bounds[k].half);
+    }
+    // No blocks: no pair reaches the test (blocks == end).
+    if ((lo.array() <= hi.array()).all()) block_union = Bounds{0.5 * (lo + hi), 0.5 * (hi - lo)};
   }
 }
 

@@ -106,6 +106,8 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
     // of the shape's centre: cheap ways to skip a shape, an object, a ball.
     if (settled(world_union.squaredDistance(s.centre[i]), m.cover, rate)) continue;
     for (std::size_t w = world_range[i]; w < world_range[i + 1]; ++w) {
+      // Settled for the blocks' box, settled for each block (and `best` only falls).
+      if (w == block_start[i] && settled(block_union.squaredDistance(s.centre[i]), m.cover, rate)) break;
       const std::size_t b = world_pairs[w].b;
       if (settled(world_bounds[b].squaredDistance(s.centre[i]), m.cover, rate)) continue;
       placeBalls(i);
