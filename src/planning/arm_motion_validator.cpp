@@ -27,10 +27,12 @@ constexpr double kProbes[] = {0.75, 0.5, 0.875, 1.0, 0.25, 0.625, 0.375, 0.125};
 // 3.6-4.4, 3.6-3.9 and 6.7-6.9 ms (FCL alone: 139-157 and 3.5-4.0 ms).
 constexpr unsigned int kRakedStates = 256;
 // Before raking, every third state (s1 among them) with the spheres grown by one step's reach (5 mm by default):
-// each state of the motion is within one step of one of them, so where all of those are free, all states are.
-// Most motions the planners' shortening tries are free, and this checks a third of their states. Measured on
-// seed-5's solve (callgrind, instructions): strides 2, 3, 4, 5, 6 (growth 1, 1, 2, 2, 3 steps) gave 439.7, 430.5,
-// 435.6, 432.8 and 459.1 M against 460.9 M without.
+// each state of the motion is within one step of one of them, and a state within a step of a free one is free.
+// Most motions the planners' shortening tries are free, and this checks a third of their states; the raking
+// then checks only the states no free coarse state vouches for. Measured on seed-5's solve (callgrind,
+// instructions), when a failed pass still raked every state: strides 2, 3, 4, 5, 6 (growth 1, 1, 2, 2, 3 steps)
+// gave 439.7, 430.5, 435.6, 432.8 and 459.1 M against 460.9 M without; raking only the states left uncovered,
+// strides 3, 5 and 7 gave 409.5, 409.1 and 439.1 M.
 constexpr unsigned int kCoarseStride = 3;
 constexpr unsigned int kCoarseReach = kCoarseStride / 2;  // steps
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
@@ -103,16 +105,19 @@ bool ArmMotionValidator::rakedMotionValid(const ob::State* s1, const ob::State* 
     filled = 0;
     return ok;
   };
+  std::array<bool, kRakedStates + 1> covered{};
   const auto add = [&](unsigned int i) {
+    if (covered[i]) return true;
     si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
     qs[filled++] = toJointVector(probe);
     return filled < lanes || flush();
   };
-  if (coarseFree(s1, s2, n)) {
+  if (coarseCover(s1, s2, n, covered.data())) {
     si_->freeState(probe);
     return true;
   }
-  // Coarse to fine: s2, then every state at a multiple of 2^k not yet taken, for k falling to 0.
+  // The states no coarse state vouches for, coarse to fine: s2, then every state at a multiple of 2^k not yet
+  // taken, for k falling to 0.
   unsigned int top = 1;
   while (top * 2 <= n) top *= 2;
   bool valid = add(n);
@@ -129,25 +134,38 @@ bool ArmMotionValidator::rakedMotionValid(const ob::State* s1, const ob::State* 
   return valid;
 }
 
-bool ArmMotionValidator::coarseFree(const ob::State* s1, const ob::State* s2, unsigned int n) const {
+bool ArmMotionValidator::coarseCover(const ob::State* s1, const ob::State* s2, unsigned int n, bool* covered) const {
   std::array<JointVector, kMaxSearch> qs;
+  std::array<unsigned int, kMaxSearch> index{};
   std::array<bool, kMaxSearch> free{};
   const JointVector a = toJointVector(s1), b = toJointVector(s2);
   std::size_t filled = 0;
+  bool all = true;
   const auto flush = [&]() {
     coarse_->isValidBatch(qs.data(), filled, free.data());
-    const bool ok = std::all_of(free.begin(), free.begin() + static_cast<std::ptrdiff_t>(filled), [](bool f) { return f; });
+    for (std::size_t k = 0; k < filled; ++k) {
+      if (!free[k]) {
+        all = false;
+        continue;
+      }
+      const unsigned int c = index[k];
+      for (unsigned int i = c > kCoarseReach ? c - kCoarseReach : 0; i <= std::min(n, c + kCoarseReach); ++i)
+        covered[i] = true;
+    }
     filled = 0;
-    return ok;
   };
   // States i / n as the raking interpolates them (RealVectorStateSpace::interpolate).
   for (unsigned int i = 0;; i = std::min(i + kCoarseStride, n)) {
     const double t = static_cast<double>(i) / n;
     for (std::size_t j = 0; j < kDof; ++j) qs[filled][j] = a[j] + (b[j] - a[j]) * t;
-    ++filled;
-    if ((filled == kMaxSearch || i == n) && !flush()) return false;
-    if (i == n) return true;
+    index[filled++] = i;
+    if (filled == kMaxSearch || i == n) flush();
+    if (i == n) break;
   }
+  if (all) return true;
+  for (unsigned int i = 1; i <= n; ++i)
+    if (!covered[i]) return false;
+  return true;
 }
 
 bool ArmMotionValidator::collidesAtSphereProbes(const ob::State* s1, const ob::State* s2, unsigned int n) const {

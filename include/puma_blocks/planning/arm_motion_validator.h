@@ -95,9 +95,10 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   bool collidesAtCoarseProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
   // The coarse probes' states in one sphere batch, those the spheres call colliding confirmed exactly.
   bool collidesAtSphereProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
-  // True when every kCoarseStride-th state of s1 -> s2 (s1 and s2 among them) is free for coarse_: then states
-  // 1..n all are, for the exact checker too. False says nothing.
-  bool coarseFree(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
+  // Checks every kCoarseStride-th state of s1 -> s2 (s1 and s2 among them) with coarse_ and sets covered[i]
+  // (i in 0..n, n <= kRakedStates) for the states within kCoarseReach steps of a free one: those are free, for
+  // the exact checker too. True when states 1..n are all covered.
+  bool coarseCover(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n, bool* covered) const;
   // Raked checking of states 1..n of s1 -> s2 with the sphere model (see the constructor).
   bool rakedMotionValid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
 
