@@ -105,17 +105,30 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
     // The union box and each object's box are no farther than the object, and the balls lie within `cover`
     // of the shape's centre: cheap ways to skip a shape, an object, a ball.
     if (settled(world_union.squaredDistance(s.centre[i]), m.cover, rate)) continue;
+    Eigen::Matrix3d rotation;
+    bool turned = false;  // rotation computed
     for (std::size_t w = world_range[i]; w < world_range[i + 1]; ++w) {
       // Settled for the blocks' box, settled for each block (and `best` only falls).
       if (w == block_start[i] && settled(block_union.squaredDistance(s.centre[i]), m.cover, rate)) break;
       const std::size_t b = world_pairs[w].b;
       if (settled(world_bounds[b].squaredDistance(s.centre[i]), m.cover, rate)) continue;
+      // The shape's box against the padded object's on the six face normals: a second lower bound of the gap,
+      // near the true one for a long link beside the wall, where its balls stick out by centimetres.
+      if (!turned) {
+        rotation = shapeRotation(s, i);
+        turned = true;
+      }
+      const double box = boxGap(s.centre[i], rotation, halfExtent(m.primitive), world_bounds[b]);
+      if (box > 0.0 && settled(box * box, 0.0, rate)) continue;
       placeBalls(i);
+      double ball_gap = std::numeric_limits<double>::infinity();
       for (std::size_t k = m.ball_begin; k < m.ball_end; ++k) {
         const double r = balls[k].radius;
         if (settled(world_bounds[b].squaredDistance(centre[k]), r, rate)) continue;
-        if (!consider(fixed_world[b].paddedDistance(centre[k]) - r, rate)) return 0.0;
+        ball_gap = std::min(ball_gap, fixed_world[b].paddedDistance(centre[k]) - r);
       }
+      // Both bound the same gap: the larger holds.
+      if (ball_gap < std::numeric_limits<double>::infinity() && !consider(std::max(ball_gap, box), rate)) return 0.0;
     }
   }
   for (std::size_t k = 0; k < self_pairs.size(); ++k) {
