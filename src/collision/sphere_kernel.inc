@@ -160,7 +160,8 @@ inline void groupCentres(const SphereModel& m, const Frame* frames, const Sphere
 // Whether one of shape s's inner spheres (centre c, axes rot) reaches kCertainDepth into object o grown by its
 // padding: then the shape itself does, and the exact checker finds the contact.
 inline M innerDeep(const F* c, const F* rot, const SphereShape& s, const SphereObject& o) {
-  const float reach = s.inner_radius + o.padding - static_cast<float>(SphereChecker::kMargin + SphereChecker::kCertainDepth);
+  const float reach =
+      s.inner_radius + o.padding - static_cast<float>(SphereChecker::kMargin + SphereChecker::kCertainDepth);
   if (reach <= 0.0f) return Ops::none();
   M deep = near(c, o, reach);
   if (s.inner_offset == 0.0f) return deep;
@@ -358,8 +359,8 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
   return hit;
 }
 
-// valid[i] for qs[0 .. count), W at a time; the last batch is filled up with copies of its first configuration.
-// Lanes past n are copies of lane 0, which computes them bit for bit the same: a copy never answers alone.
+// One batch of W lanes from qs[0 .. n): lanes past n are copies of lane 0, which computes them bit for bit the
+// same, so a copy never answers alone. Returns how many of the n are unusable (reported colliding).
 inline std::size_t loadBatch(const JointVector* qs, std::size_t n, double (*q)[W], bool* ok) {
   std::size_t unusable = 0;
   for (std::size_t l = 0; l < W; ++l) {
@@ -371,6 +372,7 @@ inline std::size_t loadBatch(const JointVector* qs, std::size_t n, double (*q)[W
   return unusable;
 }
 
+// valid[i] for qs[0 .. count), W at a time; the last batch is filled up with copies of its first configuration.
 inline void validBatch(const SphereModel& m, const JointVector* qs, std::size_t count, bool* valid) {
   for (std::size_t begin = 0; begin < count; begin += W) {
     const std::size_t n = std::min(W, count - begin);

@@ -38,10 +38,11 @@ constexpr unsigned int kCoarseReach = kCoarseStride / 2;  // steps
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 
 // Whether some qs[i] (count <= kMaxSearch) collides as `exactCollides` judges it, asking it only about states the
-// spheres call colliding and not certainly so (an inner sphere deep in a world object). The spheres stop at the first they find (SphereChecker::findCollision): most batches
-// these searches send collide, and one confirmed state settles them. Where the spheres found only false alarms,
-// the rest of that batch gets its full sphere answers and the search goes on after it. The answer is the one a
-// full sphere batch and exact checks of all it flags would give; `exact` counts the exact checks.
+// spheres call colliding and not certainly so (an inner sphere deep in a world object). The spheres stop at the
+// first they find (SphereChecker::findCollision): most batches these searches send collide, and one confirmed
+// state settles them. Where the spheres found only false alarms, the rest of that batch gets its full sphere
+// answers and the search goes on after it. The answer is the one a full sphere batch and exact checks of all it
+// flags would give; `exact` counts the exact checks.
 constexpr std::size_t kMaxSearch = 16;
 template <class ExactCollides>
 bool exactCollisionAmong(const SphereChecker& spheres, const JointVector* qs, std::size_t count,
