@@ -189,8 +189,10 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
       lo = lo.cwiseMin(world_bounds[k].centre - world_bounds[k].half);
       hi = hi.cwiseMax(world_bounds[k].centre + world_bounds[k].half);
     }
-    // No blocks: no pair reaches the test (blocks == end).
-    if ((lo.array() <= hi.array()).all()) block_union = Bounds{0.5 * (lo + hi), 0.5 * (hi - lo)};
+    // No blocks: no pair reaches the test (blocks == end). Grown by a nanometre, so that rounding never leaves a
+    // block's box poking out of it (a test of the union must never skip a block its own test would keep).
+    if ((lo.array() <= hi.array()).all())
+      block_union = Bounds{0.5 * (lo + hi), 0.5 * (hi - lo) + Eigen::Vector3d::Constant(1e-9)};
   }
 }
 
@@ -237,11 +239,25 @@ double CollisionChecker::Impl::nearestWorld(Scratch& s, std::string* robot_name,
       best_pair = &p;
     }
   };
-  // The pair with the smallest bound first, so that the bound prunes most of the others.
-  const auto first = std::min_element(world_pairs.begin(), world_pairs.end(),
-                                      [&](const ShapePair& x, const ShapePair& y) { return lowerBound(x) < lowerBound(y); });
-  if (first != world_pairs.end()) consider(*first);
-  for (const ShapePair& p : world_pairs) consider(p);
+  // The pair with the smallest bound first (the first such), so that the bound prunes most of the others.
+  const ShapePair* first = nullptr;
+  double first_bound = std::numeric_limits<double>::infinity();
+  for (const ShapePair& p : world_pairs) {
+    const double b = lowerBound(p);
+    if (b < first_bound) {
+      first_bound = b;
+      first = &p;
+    }
+  }
+  if (first) consider(*first);
+  for (std::size_t i = 0; i < moving.size(); ++i)
+    for (std::size_t w = world_range[i]; w < world_range[i + 1]; ++w) {
+      // No block is nearer than the blocks' box: where it cannot lower `best`, none of them can.
+      if (w == block_start[i] &&
+          std::max(0.0, std::sqrt(block_union.squaredDistance(s.centre[i])) - moving[i].radius) >= best)
+        break;
+      consider(world_pairs[w]);
+    }
   if (robot_name && world_name && best_pair) {
     *robot_name = moving[best_pair->a].name;
     *world_name = fixed_world[best_pair->b].name;
