@@ -143,6 +143,33 @@ TEST(RakedMotionChecking, SameAnswersAsCheckingEveryStateWithFcl) {
   });
 }
 
+// Motions of up to about the raked length from valid states within 2 cm of the world, many of them brushing it:
+// the raking with its coarse pass (every third state with the spheres grown by a step, then only the states left
+// uncovered) answers as checking every state with FCL. It fails when the coarse pass vouches for every state.
+TEST(RakedMotionChecking, MotionsNearContactAnswerAsEveryState) {
+  onSeedScenes([](const ValidatorSetup& setup) {
+    std::mt19937_64 rng(23);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    ob::ScopedState<> s1(setup.si), s2(setup.si);
+    int valid = 0, invalid = 0;
+    for (int k = 0; k < 400;) {
+      const JointVector a = test::randomConfiguration(*puma(), rng);
+      if (!setup.checker->isValid(a) || setup.checker->clearance(a) > 0.02) continue;
+      ++k;
+      JointVector b = a;
+      for (std::size_t j = 0; j < kDof; ++j) b[j] += 0.3 * normal(rng);
+      fromJointVector(a, s1.get());
+      fromJointVector(b, s2.get());
+      const bool every = setup.every_state->checkMotion(s1.get(), s2.get());
+      EXPECT_EQ(setup.raked->checkMotion(s1.get(), s2.get()), every) << "motion " << k;
+      valid += every;
+      invalid += !every;
+    }
+    EXPECT_GT(valid, 100);
+    EXPECT_GT(invalid, 40);
+  });
+}
+
 // screenPolyline rejects a polyline only where checking its interior points and its motions state by state
 // would: over random three-edge polylines from valid states (some free, most blocked), never a free one, and it
 // rejects some of the blocked ones (the screening is worth running). Without spheres it accepts everything.
