@@ -131,6 +131,28 @@ void BM_SphereFind(benchmark::State& state) {
   perConfig(state, n);
 }
 
+// The model grown by range(0) mm (SphereChecker::inflated, as the motion validator's coarse pass uses it) on the
+// FCL-free states: `sphere_free`, the share it still calls free, says how much of a motion one of its checks can
+// vouch for.
+void BM_SphereInflated(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const SphereChecker base(*f.checker);
+  const SphereChecker c = base.inflated(static_cast<double>(state.range(0)) * 1e-3);
+  const auto& qs = f.sets[0];
+  std::unique_ptr<bool[]> out(new bool[qs.size()]);
+  std::size_t n = 0, free = 0;
+  for (auto _ : state) {
+    c.isValidBatch(qs.data(), qs.size(), out.get());
+    benchmark::DoNotOptimize(out.get());
+    benchmark::ClobberMemory();
+    n += qs.size();
+  }
+  for (std::size_t i = 0; i < qs.size(); ++i) free += out[i];
+  state.SetLabel("free, grown by " + std::to_string(state.range(0)) + " mm");
+  state.counters["sphere_free"] = static_cast<double>(free) / static_cast<double>(qs.size());
+  perConfig(state, n);
+}
+
 void BM_FclIsValid(benchmark::State& state) {
   const auto& qs = fixture().sets[state.range(0)];
   const CollisionChecker& c = *fixture().checker;
@@ -147,6 +169,7 @@ void BM_FclIsValid(benchmark::State& state) {
 BENCHMARK(BM_SphereBatch)->ArgsProduct({{0, 1}, {0, 1, 2}});
 BENCHMARK(BM_SphereSingle)->ArgsProduct({{0, 1}, {0, 1, 2}});
 BENCHMARK(BM_SphereFind)->ArgsProduct({{0, 1}, {1, 2}});
+BENCHMARK(BM_SphereInflated)->Arg(0)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80);
 BENCHMARK(BM_FclIsValid)->DenseRange(0, 2);
 
 }  // namespace

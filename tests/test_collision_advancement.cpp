@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <random>
 
@@ -167,6 +169,45 @@ TEST(RakedMotionChecking, MotionsNearContactAnswerAsEveryState) {
     }
     EXPECT_GT(valid, 100);
     EXPECT_GT(invalid, 40);
+  });
+}
+
+// Motions longer than the raked length (conservative advancement between the sphere probes) from valid states
+// within 2 cm of the world: where a bound allows next to no skip, the states about it go to the spheres, and the
+// answers stay those of checking every state with FCL. It fails when no motion reached the spheres that way
+// (every state the spheres checked was a probe).
+TEST(RakedMotionChecking, LongMotionsNearContactAnswerAsEveryState) {
+  onSeedScenes([](const ValidatorSetup& setup) {
+    std::mt19937_64 rng(29);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    ob::ScopedState<> s1(setup.si), s2(setup.si);
+    const auto& reach = setup.checker->jointReach();
+    int valid = 0, invalid = 0;
+    const std::uint64_t raked_before = setup.raked->rakedStates();
+    for (int k = 0; k < 150;) {
+      const JointVector a = test::randomConfiguration(*puma(), rng);
+      if (!setup.checker->isValid(a) || setup.checker->clearance(a) > 0.02) continue;
+      JointVector b = a;
+      double sweep = 0.0;
+      for (std::size_t j = 0; j < kDof; ++j) {  // within the limits: every motion reaches the probes
+        const Joint& joint = puma()->joints()[j];
+        b[j] = std::clamp(b[j] + 0.8 * normal(rng), joint.lower, joint.upper);
+        sweep += std::abs(b[j] - a[j]) * reach[j];
+      }
+      if (sweep < 300 * kMaxStep) continue;  // raked whole below 256 states
+      ++k;
+      fromJointVector(a, s1.get());
+      fromJointVector(b, s2.get());
+      const bool every = setup.every_state->checkMotion(s1.get(), s2.get());
+      EXPECT_EQ(setup.raked->checkMotion(s1.get(), s2.get()), every) << "motion " << k;
+      valid += every;
+      invalid += !every;
+    }
+    EXPECT_GT(valid, 10);
+    EXPECT_GT(invalid, 40);
+    // Eight probes a motion (a motion this long has no two at one state): more states checked by the spheres
+    // went through the windows.
+    EXPECT_GT(setup.raked->rakedStates() - raked_before, 8u * 150u);
   });
 }
 

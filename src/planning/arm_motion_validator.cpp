@@ -36,6 +36,13 @@ constexpr unsigned int kRakedStates = 256;
 constexpr unsigned int kCoarseStride = 3;
 constexpr unsigned int kCoarseReach = kCoarseStride / 2;  // steps
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
+// Conservative advancement with the sphere model: where a bound allows fewer than kSmallSkip states either side,
+// the kWindow states about it go to the spheres at once (intermediateStatesValid). Measured on the across-the-wall
+// query (bench_planning's BM_AcrossWallRRTConnectSpheres under callgrind, 200 plans): 2,499.5 M instructions
+// without; windows of 8 and 16 where no state is skipped 2,377.1 and 2,360.4 M; of 16 where at most one is (2)
+// 2,347.1 M, and at most two (3) 2,383.1 M; raking every interval of at most 16 states without a bound 2,416.3 M.
+constexpr std::size_t kWindow = 16;
+constexpr unsigned int kSmallSkip = 2;
 
 // Whether some qs[i] (count <= kMaxSearch) collides as `exactCollides` judges it, asking it only about states the
 // spheres call colliding and not certainly so (an inner sphere deep in a world object). The spheres stop at the
@@ -263,6 +270,9 @@ bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::
   }
   if (lo <= n - 1) stack[top++] = Interval{lo, n - 1};
   ob::State* probe = si_->allocState();
+  std::array<JointVector, kWindow> window;
+  std::uint64_t exact = 0, raked = 0;
+  const auto exactCollides = [this](const JointVector& q) { return !checker_->isValid(q); };
   bool valid = true;
   while (valid && top > 0) {
     const Interval v = stack[--top];
@@ -277,6 +287,23 @@ bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::
       const double f = checker_->safeMotionFraction(q, motion, static_cast<double>(reach) / n);
       k = static_cast<unsigned int>(std::min(std::floor(f * n), static_cast<double>(reach)));
     }
+    if (k < kSmallSkip && spheres_) {
+      // Next to no skip: the states about m are near the world, where a bound (a few thousand instructions)
+      // buys a state or two and the spheres check eight for about as much. The window about m goes to them, FCL
+      // deciding only what they flag; what is left of the interval goes back on the stack.
+      const unsigned int first = m - std::min(m - v.lo, static_cast<unsigned int>(kWindow / 2 - 1));
+      const unsigned int last = std::min(v.hi, first + static_cast<unsigned int>(kWindow) - 1);
+      std::size_t count = 0;
+      for (unsigned int i = first; i <= last; ++i) {
+        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
+        window[count++] = toJointVector(probe);
+      }
+      raked += count;
+      valid = !exactCollisionAmong(*spheres_, window.data(), count, exactCollides, exact);
+      if (first > v.lo) stack[top++] = Interval{v.lo, first - 1};
+      if (last < v.hi) stack[top++] = Interval{last + 1, v.hi};
+      continue;
+    }
     if (k == 0) {
       valid = validAt(s1, s2, static_cast<double>(m) / n, probe);
     } else {
@@ -287,6 +314,8 @@ bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::
     if (v.hi - m > k) stack[top++] = Interval{m + k + 1, v.hi};
   }
   si_->freeState(probe);
+  raked_.fetch_add(raked, std::memory_order_relaxed);
+  raked_exact_.fetch_add(exact, std::memory_order_relaxed);
   return valid;
 }
 

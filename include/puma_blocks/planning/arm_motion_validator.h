@@ -64,7 +64,8 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   std::uint64_t displacementQueries() const { return displacement_queries_.load(std::memory_order_relaxed); }
   /// Intermediate states proven free by a safe displacement and not checked.
   std::uint64_t skippedStates() const { return skipped_.load(std::memory_order_relaxed); }
-  /// States checked by the sphere model in batches (raked checking only), and those of them FCL was asked about.
+  /// States checked by the sphere model in batches (the probes, raked checking and the windows of conservative
+  /// advancement), and those of them FCL was asked about.
   std::uint64_t rakedStates() const { return raked_.load(std::memory_order_relaxed); }
   std::uint64_t rakedExactChecks() const { return raked_exact_.load(std::memory_order_relaxed); }
   /// The sphere model motions are raked with; null without one.
@@ -83,7 +84,8 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   // invalid state, or n + 1 when all are valid. `check_last` false: state n is known valid.
   unsigned int firstInvalid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n,
                             bool check_last) const;
-  // Whether states 1 .. n-1 of s1 -> s2 are all valid (conservative advancement, bisection order).
+  // Whether states 1 .. n-1 of s1 -> s2 are all valid (conservative advancement, bisection order; with the sphere
+  // model, the states about a bound that allows next to no skip are checked in one sphere search).
   bool intermediateStatesValid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
   // Intervals reaching fewer states than this from their middle are checked state by state (measured on the
   // across-the-wall query: 1 and 3 were no faster).
