@@ -84,7 +84,14 @@ target_include_directories(puma_blocks_core SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR
 file(GLOB PUMA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(puma-blocks ${PUMA_CLI_SOURCES})
 target_compile_options(puma-blocks PRIVATE ${PUMA_WARNINGS})
-target_link_libraries(puma-blocks PRIVATE puma_blocks_core Boost::program_options nlohmann_json::nlohmann_json)
+# libfcl and libompl first in the program's own list of libraries: the dynamic loader looks each of their ~45,000
+# references to their own symbols up library by library in load order, and now finds them at the second and third
+# (`puma-blocks --help`, callgrind: 45.4 M to 37.1 M instructions; benchmarks/README.md, "Whole task").
+# One flag, so that CMake keeps its place in the line.
+list(GET OMPL_LIBRARIES 0 PUMA_OMPL_LIBRARY)
+target_link_libraries(puma-blocks PRIVATE
+  "-Wl,--push-state,--no-as-needed,$<TARGET_LINKER_FILE:fcl>,${PUMA_OMPL_LIBRARY},--pop-state"
+  puma_blocks_core Boost::program_options nlohmann_json::nlohmann_json)
 set_target_properties(puma-blocks PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # Install: library + headers + CMake package (PumaBlocks::core), the CLI, and the data files.
