@@ -471,6 +471,56 @@ TEST(CollisionChecker, ManyThreadsGetTheSameAnswersAsOne) {
   EXPECT_LT(free_count, 3500);
 }
 
+// Checkers share what they hold of the arm alone (its shapes, cover balls, self pairs and their tables) with
+// earlier checkers whose arm, held block, self padding and matrix agree. Variants that differ in one of those,
+// built one after another for the shared robot (each twice), answer as the same variant built for a robot of its
+// own (a new one for each variant), which shares nothing: reports, safe displacements and joint reach.
+TEST(CollisionChecker, ShareTheArmSideOnlyWhereWhatItDependsOnAgrees) {
+  const Scenario s = test::seedFiveBlockScene();
+  const auto make = [&](std::shared_ptr<const RobotModel> robot, double self_padding, int held, double held_z) {
+    WorldState w = WorldState::initial(s);
+    w.held_block = held;
+    w.held_in_tool.translation() = Eigen::Vector3d(0.0, 0.0, held_z);
+    CollisionOptions options;
+    options.self_padding = self_padding;
+    return CollisionChecker(std::move(robot), s, w, shippedMatrix(), options);
+  };
+  const int white = s.blockIndex("white"), red = s.blockIndex("red");
+  struct Variant {
+    const char* name;
+    double self_padding;
+    int held;
+    double held_z;
+  };
+  const Variant variants[] = {{"empty", 0.0, -1, 0.0},
+                              {"self padding 1 cm", 0.01, -1, 0.0},
+                              {"holding white", 0.0, white, 0.0},
+                              {"holding white 3 cm out", 0.0, white, 0.03},
+                              {"holding red", 0.0, red, 0.0},
+                              {"holding red, self padding 1 cm", 0.01, red, 0.0}};
+  std::mt19937_64 rng(31);
+  std::vector<JointVector> qs(2000);
+  for (JointVector& q : qs) q = test::randomConfiguration(*puma(), rng);
+  const auto text = [](const CollisionReport& r) {
+    std::string t;
+    for (const auto& [a, b] : pairsOf(r)) t += a + "|" + b + ";";
+    return t;
+  };
+  for (const Variant& v : variants) {
+    SCOPED_TRACE(v.name);
+    const auto own_robot = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(defaultUrdfPath()));
+    const CollisionChecker reference = make(own_robot, v.self_padding, v.held, v.held_z);
+    for (int copy = 0; copy < 2; ++copy) {
+      const CollisionChecker shared = make(puma(), v.self_padding, v.held, v.held_z);
+      ASSERT_EQ(shared.jointReach(), reference.jointReach());
+      for (const JointVector& q : qs) {
+        ASSERT_EQ(text(shared.report(q)), text(reference.report(q)));
+        ASSERT_EQ(shared.safeDisplacement(q), reference.safeDisplacement(q));
+      }
+    }
+  }
+}
+
 // The shipped scenario file describes the scene these tests build in code.
 TEST(CollisionChecker, ShippedSeedScenarioIsTheSceneBuiltInCode) {
   const Scenario file = loadScenario(dataPath("scenarios/seed-5-two-stacks.yaml"));

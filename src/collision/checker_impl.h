@@ -165,6 +165,39 @@ struct SelfPairMotion {
   std::array<double, kDof> reach{};  // 0 for joints moving both or neither
 };
 
+// What a checker holds of the arm alone: its shapes (with the held block), their cover balls and reach, the self
+// pairs and their tables. It depends on the arm, the held block and where it is held, the self padding, the
+// self-collision matrix and the contacts allowed between the arm's own shapes, and is the same for most of the
+// checkers a task builds (a hundred for seed-5, a dozen of them different): it is built once for each and shared
+// (arm_side.cpp).
+struct ArmSide {
+  std::vector<MovingShape> moving;
+  std::vector<MovingBall> balls;
+  std::vector<ShapePair> self_pairs;
+  std::vector<SelfPairMotion> self_motion;
+  std::vector<SelfPairTable> self_tables;
+  std::vector<double> self_reach2;
+  std::array<double, kDof> reach{};
+  std::size_t frame_count = 0;
+};
+
+// Everything an ArmSide depends on. The robot is held weakly: a robot freed and another made at its address
+// must not match.
+struct ArmKey {
+  std::weak_ptr<const RobotModel> robot;
+  const RobotModel* robot_address = nullptr;
+  double self_padding = 0.0;
+  int held_block = -1;
+  std::string held_name;
+  double block_radius = 0.0, block_height = 0.0;
+  Pose held_in_tool = Pose::Identity();
+  std::vector<std::pair<std::string, std::string>> disabled;  // the matrix's, and the robot it names
+  std::string matrix_robot;
+  std::vector<std::pair<ObjectId, ObjectId>> arm_contacts;  // allowed contacts between the arm's own shapes
+
+  bool matches(const ArmKey& other) const;
+};
+
 // Per-query scratch, on the caller's stack.
 struct Scratch {
   // The poses of the first links (the shapes' frames), constructed by prepare() in raw storage: a LinkPoses
@@ -268,9 +301,16 @@ struct CollisionChecker::Impl {
   void build(const SelfCollisionMatrix& matrix);
   void addMovingShapes();
   void addWorldShapes();
-  void addPairs(const SelfCollisionMatrix& matrix);
+  void addSelfPairs(const SelfCollisionMatrix& matrix);
+  void addWorldPairs();
   void addCoverBalls();
   void testFixedPairs();
+  // The arm side (arm_side.cpp): its key for this checker, the one built for an equal key (null if none), this
+  // checker's copied in, and this checker's stored for the next.
+  ArmKey armKey(const SelfCollisionMatrix& matrix) const;
+  static std::shared_ptr<const ArmSide> findArmSide(const ArmKey& key);
+  void adopt(const ArmSide& arm);
+  void storeArmSide(ArmKey key) const;
 
   // Forward kinematics and the shapes' centres; nothing is placed for the narrow phase yet.
   void prepare(const JointVector& q, Scratch& s) const {

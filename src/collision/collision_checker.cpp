@@ -12,26 +12,43 @@
 namespace puma_blocks {
 
 void CollisionChecker::Impl::build(const SelfCollisionMatrix& matrix) {
-  matrix.validate(*robot);
   const std::size_t blocks = scene.block_names.size();
-  if (world.block_positions.size() != blocks)
-    throw InputError("WorldState", "block_positions",
-                     "has " + std::to_string(world.block_positions.size()) + " entries; the scenario has " +
-                         std::to_string(blocks) + " blocks");
-  if (world.held_block < -1 || world.held_block >= static_cast<int>(blocks))
-    throw InputError("WorldState", "held_block",
-                     "is " + std::to_string(world.held_block) + "; expected -1 or a block index below " +
-                         std::to_string(blocks));
+  const auto checkWorld = [&]() {
+    if (world.block_positions.size() != blocks)
+      throw InputError("WorldState", "block_positions",
+                       "has " + std::to_string(world.block_positions.size()) + " entries; the scenario has " +
+                           std::to_string(blocks) + " blocks");
+    if (world.held_block < -1 || world.held_block >= static_cast<int>(blocks))
+      throw InputError("WorldState", "held_block",
+                       "is " + std::to_string(world.held_block) + "; expected -1 or a block index below " +
+                           std::to_string(blocks));
+  };
   base = scene.base;
-  addMovingShapes();
-  for (const MovingShape& m : moving) frame_count = std::max(frame_count, static_cast<std::size_t>(m.frame) + 1);
+  ArmKey key;
+  std::shared_ptr<const ArmSide> arm;
+  // A held block out of range has no name to key by: the error comes first.
+  if (world.held_block < static_cast<int>(blocks)) {
+    key = armKey(matrix);
+    arm = findArmSide(key);
+  }
+  if (arm) {
+    checkWorld();
+    adopt(*arm);
+  } else {
+    matrix.validate(*robot);
+    checkWorld();
+    addMovingShapes();
+    for (const MovingShape& m : moving) frame_count = std::max(frame_count, static_cast<std::size_t>(m.frame) + 1);
+    addSelfPairs(matrix);
+    addCoverBalls();
+    std::vector<collision_detail::RobotShape> swept;
+    for (const MovingShape& m : moving) swept.push_back({m.frame, m.primitive, m.origin, m.radius});
+    reach = collision_detail::reachBounds(*robot, swept);
+    storeArmSide(std::move(key));
+  }
   addWorldShapes();
-  addPairs(matrix);
+  addWorldPairs();
   testFixedPairs();
-  addCoverBalls();
-  std::vector<collision_detail::RobotShape> swept;
-  for (const MovingShape& m : moving) swept.push_back({m.frame, m.primitive, m.origin, m.radius});
-  reach = collision_detail::reachBounds(*robot, swept);
 }
 
 void CollisionChecker::Impl::addMovingShapes() {
@@ -105,7 +122,7 @@ void CollisionChecker::Impl::addWorldShapes() {
   }
 }
 
-void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
+void CollisionChecker::Impl::addSelfPairs(const SelfCollisionMatrix& matrix) {
   const auto& links = robot->links();
   const std::size_t n_links = links.size();
   std::vector<bool> disabled(n_links * n_links, false);
@@ -124,7 +141,6 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
   };
 
   for (std::size_t i = 0; i < moving.size(); ++i) {
-    world_range.push_back(world_pairs.size());
     for (std::size_t j = i + 1; j < moving.size(); ++j) {
       const MovingShape& a = moving[i];
       const MovingShape& b = moving[j];
@@ -152,6 +168,16 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
       self_pairs.push_back({static_cast<std::uint16_t>(i), static_cast<std::uint16_t>(j)});
       self_tables.push_back(std::move(table));
     }
+  }
+  for (const ShapePair& p : self_pairs) {
+    const double r = moving[p.a].radius + moving[p.b].padded_radius;
+    self_reach2.push_back(r * r);
+  }
+}
+
+void CollisionChecker::Impl::addWorldPairs() {
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    world_range.push_back(world_pairs.size());
     for (std::size_t k = 0; k < fixed_world.size(); ++k) {
       if (moving[i].fixed || allowed(moving[i].id, fixed_world[k].id)) continue;
       world_pairs.push_back({static_cast<std::uint16_t>(i), static_cast<std::uint16_t>(k)});
@@ -169,10 +195,6 @@ void CollisionChecker::Impl::addPairs(const SelfCollisionMatrix& matrix) {
     if (world_range[i] == world_range[i + 1]) continue;
     world_tests.push_back({i, world_range[i], world_range[i + 1], blocks, moving[i].radius * moving[i].radius,
                            halfExtent(moving[i].primitive)});
-  }
-  for (const ShapePair& p : self_pairs) {
-    const double r = moving[p.a].radius + moving[p.b].padded_radius;
-    self_reach2.push_back(r * r);
   }
   if (!world_bounds.empty()) {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
