@@ -78,6 +78,11 @@ std::size_t halfPlanes(const Interval& iv, double x1_max, const JointVector& a, 
 // Feasibility fails first where an upper bound on u, (gamma - alpha x) / beta with beta > 0, meets a lower bound
 // (beta < 0), or where a constraint without u bounds x directly: the smallest such crossing above 0.
 double largestFeasibleStart(const HalfPlane* h, std::size_t n, double cap) {
+  // The lower bounds on u, gathered once (the pairs are tested in the same order as before: the same minimum).
+  std::size_t lower[4 * kDof + 2];
+  std::size_t lowers = 0;
+  for (std::size_t j = 0; j < n; ++j)
+    if (h[j].beta < -kNegligibleDerivative) lower[lowers++] = j;
   double best = cap;
   for (std::size_t i = 0; i < n; ++i) {
     if (std::abs(h[i].beta) <= kNegligibleDerivative) {
@@ -87,10 +92,10 @@ double largestFeasibleStart(const HalfPlane* h, std::size_t n, double cap) {
     if (h[i].beta < 0.0) continue;
     // upper_i(x) = (gamma_i - alpha_i x) / beta_i >= lower_j(x) = (gamma_j - alpha_j x) / beta_j, beta_j < 0:
     // multiplied by beta_i (-beta_j) > 0: (gamma_i - alpha_i x)(-beta_j) >= (gamma_j - alpha_j x) beta_i.
-    for (std::size_t j = 0; j < n; ++j) {
-      if (!(h[j].beta < -kNegligibleDerivative)) continue;
-      const double slope = h[j].alpha * h[i].beta - h[i].alpha * h[j].beta;  // x coefficient, must keep <= rhs
-      const double rhs = h[i].gamma * -h[j].beta + h[j].gamma * h[i].beta;
+    for (std::size_t k = 0; k < lowers; ++k) {
+      const HalfPlane& lo = h[lower[k]];
+      const double slope = lo.alpha * h[i].beta - h[i].alpha * lo.beta;  // x coefficient, must keep <= rhs
+      const double rhs = h[i].gamma * -lo.beta + lo.gamma * h[i].beta;
       if (slope > 0.0) best = std::min(best, rhs / slope);
     }
   }
