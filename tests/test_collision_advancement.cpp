@@ -172,10 +172,10 @@ TEST(RakedMotionChecking, MotionsNearContactAnswerAsEveryState) {
   });
 }
 
-// Motions longer than the raked length (conservative advancement between the sphere probes) from valid states
-// within 2 cm of the world: where a bound allows next to no skip, the states about it go to the spheres, and the
-// answers stay those of checking every state with FCL. It fails when no motion reached the spheres that way
-// (every state the spheres checked was a probe).
+// Motions longer than the raked length from valid states within 2 cm of the world: between the sphere probes,
+// stretches proven free by the sphere model grown over them, the middles of the others checked, and the last
+// few states by conservative advancement or sphere windows. The answers stay those of checking every state with
+// FCL. It fails when no motion reached the spheres beyond its probes.
 TEST(RakedMotionChecking, LongMotionsNearContactAnswerAsEveryState) {
   onSeedScenes([](const ValidatorSetup& setup) {
     std::mt19937_64 rng(29);
@@ -206,7 +206,7 @@ TEST(RakedMotionChecking, LongMotionsNearContactAnswerAsEveryState) {
     EXPECT_GT(valid, 10);
     EXPECT_GT(invalid, 40);
     // Eight probes a motion (a motion this long has no two at one state): more states checked by the spheres
-    // went through the windows.
+    // were the middles of stretches or in windows.
     EXPECT_GT(setup.raked->rakedStates() - raked_before, 8u * 150u);
   });
 }

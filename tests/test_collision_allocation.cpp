@@ -160,6 +160,8 @@ TEST(CollisionAllocation, TheSphereCheckerAllocatesNothing) {
                     sink = spheres.findCollision(qs.data() + i, 16, valid.get() + i, certain.get() + i) < 16;
                 }),
                 0);
+      const JointVector dq{0.4, -0.3, 0.5, 0.2, 1.5, 0.8};
+      EXPECT_EQ(allocationsDuring([&] { spheres.coverBatch(qs.data(), qs.size(), dq, 0.05, valid.get()); }), 0);
     }
   }
 }

@@ -268,6 +268,65 @@ TEST(SphereChecker, InflatedFreeHoldsWithinItsDelta) {
   EXPECT_GT(checked, 100'000u);
 }
 
+// coverBatch on random stretches: where it calls one free, FCL calls free every state of it, sampled every
+// twentieth of the stretch and at its ends; with fraction 0 it answers as isValidBatch; the kernels agree; and it
+// calls free a good share of the stretches (it would be worth nothing otherwise). Held block and padding, and
+// stretches where the tool disc turns against the wrist (joint 5, the pair its table decides) or not.
+TEST(SphereChecker, CoverBatchFreeHoldsOverItsWholeStretch) {
+  std::size_t checked = 0, violations = 0, free_count = 0, total = 0;
+  for (const Case& c : {Case{"seed-5-two-stacks", true, 0.005}, Case{"seed-4-one-stack", false, 0.0}}) {
+    const CollisionChecker exact = checkerFor(c);
+    const SphereChecker scalar(exact, SphereChecker::Kernel::Scalar), spheres(exact);
+    std::mt19937_64 rng(41);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    const std::vector<JointVector> qs = randomStates(4'000, 43);
+    std::unique_ptr<bool[]> plain(new bool[qs.size()]), zero(new bool[qs.size()]);
+    spheres.isValidBatch(qs.data(), qs.size(), plain.get());
+    const JointVector unit{0.3, -0.2, 0.4, 0.5, 0.7, 1.0};
+    spheres.coverBatch(qs.data(), qs.size(), unit, 0.0, zero.get());
+    for (std::size_t i = 0; i < qs.size(); ++i) ASSERT_EQ(zero[i], plain[i]) << describe(c) << " state " << i;
+    for (const double fraction : {0.01, 0.05, 0.2}) {
+      for (std::size_t i = 0; i + 8 <= qs.size(); i += 8) {
+        JointVector dq{};
+        const bool wrist = (i / 8) % 2 == 0;  // every other batch turns joint 5 a lot
+        for (std::size_t j = 0; j < kDof; ++j) dq[j] = 0.5 * normal(rng) + (wrist && j == 4 ? 2.0 : 0.0);
+        bool free[8], free_scalar[8];
+        spheres.coverBatch(&qs[i], 8, dq, fraction, free);
+        scalar.coverBatch(&qs[i], 8, dq, fraction, free_scalar);
+        for (std::size_t l = 0; l < 8; ++l) {
+          ASSERT_EQ(free[l], free_scalar[l]) << describe(c) << " state " << i + l;
+          ++total;
+          if (!free[l]) continue;
+          ++free_count;
+          for (int k = -20; k <= 20; ++k) {
+            JointVector q = qs[i + l];
+            for (std::size_t j = 0; j < kDof; ++j) q[j] += dq[j] * fraction * k / 20.0;
+            ++checked;
+            if (!exact.isValid(q)) {
+              ++violations;
+              ADD_FAILURE() << describe(c) << " fraction " << fraction << ": stretch free, FCL colliding at "
+                            << k << "/20, state " << i + l;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(violations, 0u);
+  EXPECT_GT(free_count, total / 5) << free_count << " of " << total << " stretches free";
+  std::printf("coverBatch: %zu of %zu stretches free, %zu states checked\n", free_count, total, checked);
+  // Bad input: nothing is free.
+  const CollisionChecker exact = checkerFor({"seed-5-two-stacks", false, 0.0});
+  const SphereChecker spheres(exact);
+  const JointVector q{0.0, 1.2, -1.5, 0.0, 0.5, 0.0};
+  bool free = true;
+  spheres.coverBatch(&q, 1, JointVector{std::numeric_limits<double>::quiet_NaN(), 0, 0, 0, 0, 0}, 0.1, &free);
+  EXPECT_FALSE(free);
+  free = true;
+  spheres.coverBatch(&q, 1, JointVector{}, -0.1, &free);
+  EXPECT_FALSE(free);
+}
+
 TEST(SphereChecker, InflatedRejectsABadDelta) {
   const CollisionChecker exact = checkerFor({"seed-5-two-stacks", false, 0.0});
   const SphereChecker spheres(exact);

@@ -107,6 +107,7 @@ class TableBuilder {
       decide(begin, begin + kCoarseCells);
     table_.always_apart = true;
     for (const std::uint8_t a : table_.apart) table_.always_apart &= a != 0;
+    countRuns();
     return std::move(table_);
   }
 
@@ -121,6 +122,22 @@ class TableBuilder {
   }
 
   static double angle(std::uint32_t end) { return -kPi + end * kCellWidth; }
+
+  // run[c] (JointAngleTable::run): counted down from each run's far end, twice round from a cell that is not
+  // apart, so that the runs across the wrap are counted too.
+  void countRuns() {
+    constexpr std::uint32_t n = JointAngleTable::kCells;
+    table_.run.assign(n, static_cast<std::uint16_t>(table_.always_apart ? n : 0));
+    if (table_.always_apart) return;
+    std::uint32_t start = 0;
+    while (table_.apart[start]) ++start;
+    std::uint16_t count = 0;
+    for (std::uint32_t k = 2 * n; k-- > 0;) {
+      const std::uint32_t c = (start + k) % n;
+      count = table_.apart[c] ? static_cast<std::uint16_t>(count + 1) : 0;
+      if (k < n) table_.run[c] = count;
+    }
+  }
 
   // Whether some angle of [from, to], turned by whole turns, lies within the joint's limits.
   bool withinLimits(double from, double to) const {

@@ -29,6 +29,8 @@ struct JointAngleTable {
   static constexpr std::uint32_t kCells = 2048;
   /// apart[c] = 1: over the whole of cell c (its ends included) the pair is farther apart than the clearance.
   std::vector<std::uint8_t> apart;
+  /// run[c]: how many cells in a row from c upwards (wrapping at pi) are apart; kCells when all are.
+  std::vector<std::uint16_t> run;
   /// Distance computations it took (FCL's).
   std::size_t evaluations = 0;
 

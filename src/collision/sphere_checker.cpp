@@ -70,6 +70,7 @@ struct SphereShape {
   SphereObject cluster;  // a box around its clustered objects, each grown by its padding
   SphereObject exact;    // the primitive itself, centred on its centre, in its own frame (self pairs)
   float box_half[3] = {0, 0, 0};  // half edges of the box holding the primitive (its frame), plus kRounding
+  double reach[kDof] = {};  // per joint, how far its points move per radian of it (the checker's; coverBatch)
   bool turned = false;   // its own frame is turned from its link's: by `rotation` (row major)
   float rotation[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   // Three spheres inside the primitive, for SphereChecker::findCollision's `certain`: radius inner_radius, centred
@@ -88,7 +89,22 @@ struct SelfPair {
   // A pair that one joint alone turns: apart[JointAngleTable::cell(q[joint])] = 1 where it is certainly apart
   // (by at least the self padding plus kMargin), and the spheres are not asked. Null for the others.
   const std::uint8_t* apart = nullptr;
+  // run[c]: how many cells from c upwards (wrapping at pi) are apart in a row, at most kCells (coverBatch).
+  const std::uint16_t* run = nullptr;
   std::uint16_t joint = 0;
+  // Per joint, how fast the pair can close per radian of it (the checker's SelfPairMotion; coverBatch).
+  double reach[kDof] = {};
+};
+
+// Self pairs coverBatch can grow: a model with more is never called free by it.
+constexpr std::size_t kMaxGrownPairs = 256;
+
+// How far coverBatch grows the model: per shape, its tests against the world (metres); per self pair, its test
+// (metres) and, for a pair with a table, the half width of the angles it must be apart over (radians).
+struct Growth {
+  float shape[checker_detail::kMaxMovingShapes];
+  float pair[kMaxGrownPairs];
+  double angle[kMaxGrownPairs];
 };
 
 struct SphereModel {
@@ -99,7 +115,7 @@ struct SphereModel {
   std::vector<SphereObject> objects;
   std::vector<std::uint16_t> world;  // object indices, grouped by shape
   std::vector<SelfPair> self;
-  std::vector<std::shared_ptr<const checker_detail::JointAngleTable>> tables;  // what SelfPair::apart points into
+  std::vector<std::shared_ptr<const checker_detail::JointAngleTable>> tables;  // what SelfPair::apart, run point into
   float inflation = 0.0f;  // SphereChecker::inflated's delta: the paddings are grown by it
 };
 
@@ -116,6 +132,23 @@ inline std::uint32_t apartLanes(const SelfPair& p, const double* q, std::size_t 
   return bits;
 }
 
+// Bit l set where every cell of the pair's joint angle within `half_width` of configuration l's is apart (the
+// cells from the one of the lowest angle to the one of the highest, upwards, wrapping at pi).
+inline std::uint32_t apartOverLanes(const SelfPair& p, const double* q, double half_width, std::size_t lanes) {
+  using checker_detail::JointAngleTable;
+  constexpr double kTwoPi = 6.28318530717958647692;
+  std::uint32_t bits = 0;
+  for (std::size_t l = 0; l < lanes; ++l) {
+    const std::uint32_t lo = JointAngleTable::cell(q[l] - half_width), hi = JointAngleTable::cell(q[l] + half_width);
+    // Within two cells of a whole turn the cells' order could wrap past lo: every cell is asked then.
+    const std::uint32_t cells = 2.0 * half_width >= kTwoPi - 2.0 * (kTwoPi / JointAngleTable::kCells)
+                                    ? JointAngleTable::kCells
+                                    : (hi + JointAngleTable::kCells - lo) % JointAngleTable::kCells + 1;
+    bits |= std::uint32_t{p.run[lo] >= cells} << l;
+  }
+  return bits;
+}
+
 // Configurations the kernel takes: finite, and small enough for its argument reduction; others are reported
 // colliding (never wrongly free).
 inline bool usable(const JointVector& q) {
@@ -123,6 +156,8 @@ inline bool usable(const JointVector& q) {
   for (const double v : q) ok &= std::abs(v) <= 1e4;  // false for NaN
   return ok;
 }
+
+#define KERNEL_INLINE inline __attribute__((always_inline))
 
 // GCC 12 auto-vectorises the plain-float kernel and, in the instance that looks for certain contacts
 // (collides<true, true>), emits an aligned SSE load (movaps) at an address 8 bytes off alignment inside the
@@ -223,6 +258,7 @@ struct Ops {
 #pragma GCC pop_options
 
 using BatchKernel = void (*)(const SphereModel&, const JointVector*, std::size_t, bool*);
+using GrownKernel = void (*)(const SphereModel&, const JointVector*, std::size_t, const Growth&, bool*);
 using FindKernel = std::size_t (*)(const SphereModel&, const JointVector*, std::size_t, bool*, bool*);
 
 void storeMatrix(const Eigen::Matrix3d& r, float* out) {
@@ -243,7 +279,9 @@ struct SphereChecker::Impl {
   Kernel kernel = Kernel::Scalar;
   BatchKernel run = nullptr;
   FindKernel find = nullptr;
+  GrownKernel grown = nullptr;
 };
+
 
 bool SphereChecker::avx2Supported() {
   static const bool supported = __builtin_cpu_supports("avx2");
@@ -354,6 +392,7 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
       s.inner_offset = static_cast<float>(half[longest] - half.minCoeff());
       s.inner_axis = static_cast<int>(longest);
     }
+    for (std::size_t j = 0; j < kDof; ++j) s.reach[j] = ms.reach[j];
     s.turned = ms.origin_turned;
     storeMatrix(ms.origin.linear(), s.rotation);
     s.world_begin = static_cast<std::uint32_t>(m.world.size());
@@ -389,7 +428,10 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
       s.apart = table.table->apart.data();
       s.joint = static_cast<std::uint16_t>(table.joint);
       m.tables.push_back(table.table);
+      s.run = table.table->run.data();
     }
+    const checker_detail::SelfPairMotion& motion = c.self_motion[static_cast<std::size_t>(&p - c.self_pairs.data())];
+    for (std::size_t j = 0; j < kDof; ++j) s.reach[j] = motion.reach[j];
     m.self.push_back(s);
   }
 
@@ -399,6 +441,7 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
   impl_->kernel = kernel;
   impl_->run = kernel == Kernel::Avx2 ? &avx2::validBatch : &scalar::validBatch;
   impl_->find = kernel == Kernel::Avx2 ? &avx2::findCollision : &scalar::findCollision;
+  impl_->grown = kernel == Kernel::Avx2 ? &avx2::grownBatch : &scalar::grownBatch;
 }
 
 SphereChecker::SphereChecker(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -417,8 +460,34 @@ SphereChecker SphereChecker::inflated(double delta) const {
   for (SelfPair& p : m.self) {
     p.padding += 2.0f * d;
     p.apart = nullptr;
+    p.run = nullptr;
   }
   return SphereChecker(std::move(impl));
+}
+
+void SphereChecker::coverBatch(const JointVector* qs, std::size_t count, const JointVector& dq, double fraction,
+                               bool* free) const {
+  const SphereModel& m = impl_->model;
+  bool usable = !impl_->static_collision && m.self.size() <= kMaxGrownPairs && std::isfinite(fraction) &&
+                fraction >= 0.0;
+  for (const double v : dq) usable &= std::isfinite(v);
+  if (!usable) {
+    std::fill(free, free + count, false);
+    return;
+  }
+  // How far a stretch of `fraction` of dq can move each shape, and close each pair: rounded up into floats.
+  const auto reach = [&](const double* per_joint) {
+    double r = 0.0;
+    for (std::size_t j = 0; j < kDof; ++j) r += std::abs(dq[j]) * per_joint[j];
+    return std::nextafter(static_cast<float>(r * fraction), std::numeric_limits<float>::infinity());
+  };
+  Growth grow;
+  for (std::size_t i = 0; i < m.shapes.size(); ++i) grow.shape[i] = reach(m.shapes[i].reach);
+  for (std::size_t k = 0; k < m.self.size(); ++k) {
+    grow.pair[k] = reach(m.self[k].reach);
+    grow.angle[k] = std::abs(dq[m.self[k].joint]) * fraction;
+  }
+  impl_->grown(m, qs, count, grow, free);
 }
 
 SphereChecker::~SphereChecker() = default;

@@ -5,7 +5,9 @@
 // each level of the hierarchy (cluster box, bounding sphere, bounding box, sphere group, spheres) is ANDed into
 // the answer, and the skips only skip work that cannot change an undecided lane. So both kernels give
 // identical answers.
-// No include guard: meant to be included more than once, inside a namespace that defines `Ops`.
+// No include guard: meant to be included more than once, inside a namespace that defines `Ops`. The small
+// helpers are forced inline (KERNEL_INLINE): with four instances of the kernel GCC 12 stopped inlining `near` and
+// `transform`, which cost seed-5's solve 8 million instructions in calls.
 
 using F = Ops::F;
 using M = Ops::M;
@@ -13,7 +15,7 @@ constexpr std::size_t W = Ops::kLanes;
 
 // sin and cos of W angles: reduction by pi/2 in double (Ops::reduce), then cephes' single-precision
 // polynomials on [-pi/4, pi/4] (absolute error about 1e-7).
-inline void sinCos(const double* q, F& s, F& c) {
+KERNEL_INLINE void sinCos(const double* q, F& s, F& c) {
   F r;
   M swap, neg_s, neg_c;
   Ops::reduce(q, r, swap, neg_s, neg_c);
@@ -36,7 +38,7 @@ struct Frame {
 };
 
 // p = frame * local (local a constant point).
-inline void transform(const Frame& f, const float* local, F* p) {
+KERNEL_INLINE void transform(const Frame& f, const float* local, F* p) {
   const F x = Ops::set(local[0]), y = Ops::set(local[1]), z = Ops::set(local[2]);
   for (int i = 0; i < 3; ++i)
     p[i] = Ops::add(f.t[i], Ops::add(Ops::add(Ops::mul(f.r[3 * i], x), Ops::mul(f.r[3 * i + 1], y)),
@@ -45,7 +47,7 @@ inline void transform(const Frame& f, const float* local, F* p) {
 
 // Whether a point comes within `reach` of a world object (exact distance to a box or an upright cylinder; with
 // `as_box`, to the cylinder's bounding box: a superset).
-inline M near(const F* p, const SphereObject& o, float reach, bool as_box = false) {
+KERNEL_INLINE M near(const F* p, const SphereObject& o, float reach, bool as_box = false) {
   const F dx = Ops::sub(p[0], Ops::set(o.centre[0]));
   const F dy = Ops::sub(p[1], Ops::set(o.centre[1]));
   const F dz = Ops::sub(p[2], Ops::set(o.centre[2]));
@@ -65,7 +67,7 @@ inline M near(const F* p, const SphereObject& o, float reach, bool as_box = fals
 }
 
 // The rotation of shape s's own frame (columns: its axes in the world).
-inline void shapeRotation(const Frame& f, const SphereShape& s, F* rot) {
+KERNEL_INLINE void shapeRotation(const Frame& f, const SphereShape& s, F* rot) {
   if (!s.turned) {
     for (int k = 0; k < 9; ++k) rot[k] = f.r[k];
     return;
@@ -79,7 +81,7 @@ inline void shapeRotation(const Frame& f, const SphereShape& s, F* rot) {
 
 // Half edges of the world-axis box around shape s (its primitive's box turned by its pose), and that pose's
 // rotation (its axes' columns).
-inline void shapeExtent(const Frame& f, const SphereShape& s, F* extent, F* rot) {
+KERNEL_INLINE void shapeExtent(const Frame& f, const SphereShape& s, F* extent, F* rot) {
   shapeRotation(f, s, rot);
   const float* h = s.box_half;
   for (int r = 0; r < 3; ++r)
@@ -90,7 +92,7 @@ inline void shapeExtent(const Frame& f, const SphereShape& s, F* extent, F* rot)
 // Whether the object's box, grown by its padding, reaches the shape's own (turned) box along each of that box's
 // axes: the separating-axis test on the three normals the world-axis test (boxesNear) leaves out, which is what
 // tells a long link lying diagonally beside the wall from one touching it.
-inline M turnedBoxNear(const F* c, const F* rot, const SphereShape& s, const SphereObject& o) {
+KERNEL_INLINE M turnedBoxNear(const F* c, const F* rot, const SphereShape& s, const SphereObject& o, float padding) {
   const F d[3] = {Ops::sub(c[0], Ops::set(o.centre[0])), Ops::sub(c[1], Ops::set(o.centre[1])),
                   Ops::sub(c[2], Ops::set(o.centre[2]))};
   M near = Ops::all_lanes();
@@ -99,26 +101,26 @@ inline M turnedBoxNear(const F* c, const F* rot, const SphereShape& s, const Sph
     const F spread = Ops::add(Ops::add(Ops::mul(Ops::abs(rot[k]), Ops::set(o.half[0])), Ops::mul(Ops::abs(rot[3 + k]), Ops::set(o.half[1]))),
                               Ops::mul(Ops::abs(rot[6 + k]), Ops::set(o.half[2])));
     const F gap = Ops::sub(Ops::sub(Ops::abs(local), Ops::set(s.box_half[k])), spread);
-    near = Ops::both(near, Ops::le(gap, Ops::set(o.padding)));
+    near = Ops::both(near, Ops::le(gap, Ops::set(padding)));
   }
   return near;
 }
 
-// Whether the box about `c` with half edges `extent` comes within the object's padding of its bounding box.
-inline M boxesNear(const F* c, const F* extent, const SphereObject& o) {
+// Whether the box about `c` with half edges `extent` comes within `padding` (the object's) of its bounding box.
+KERNEL_INLINE M boxesNear(const F* c, const F* extent, const SphereObject& o, float padding) {
   const F zero = Ops::set(0.0f);
   F d2 = zero;
   for (int k = 0; k < 3; ++k) {
     const F gap = Ops::max(Ops::sub(Ops::sub(Ops::abs(Ops::sub(c[k], Ops::set(o.centre[k]))), extent[k]), Ops::set(o.half[k])), zero);
     d2 = Ops::add(d2, Ops::mul(gap, gap));
   }
-  return Ops::le(d2, Ops::set(o.padding * o.padding));
+  return Ops::le(d2, Ops::set(padding * padding));
 }
 
 // Whether two shapes' boxes come within `padding` of each other along each of their six face normals (the
 // separating-axis test without the edge axes): a superset of the pairs that touch, much tighter than their
 // bounding spheres for the long and flat shapes (the pedestal, the forearm, the gripper).
-inline M boxesMeet(const F* ca, const F* ra, const float* ha, const F* cb, const F* rb, const float* hb, float padding) {
+KERNEL_INLINE M boxesMeet(const F* ca, const F* ra, const float* ha, const F* cb, const F* rb, const float* hb, float padding) {
   F rel[9], spread[9], d[3];
   const F w[3] = {Ops::sub(cb[0], ca[0]), Ops::sub(cb[1], ca[1]), Ops::sub(cb[2], ca[2])};
   for (int i = 0; i < 3; ++i) {
@@ -144,14 +146,14 @@ inline M boxesMeet(const F* ca, const F* ra, const float* ha, const F* cb, const
   return meet;
 }
 
-inline M within(const F* a, const F* b, float reach) {
+KERNEL_INLINE M within(const F* a, const F* b, float reach) {
   const F dx = Ops::sub(a[0], b[0]), dy = Ops::sub(a[1], b[1]), dz = Ops::sub(a[2], b[2]);
   const F d2 = Ops::add(Ops::add(Ops::mul(dx, dx), Ops::mul(dy, dy)), Ops::mul(dz, dz));
   return Ops::le(d2, Ops::set(reach * reach));
 }
 
 // The centres of group g's spheres of shape s, into out[sphere - s.sphere_begin].
-inline void groupCentres(const SphereModel& m, const Frame* frames, const SphereShape& s, const SphereGroup& g,
+KERNEL_INLINE void groupCentres(const SphereModel& m, const Frame* frames, const SphereShape& s, const SphereGroup& g,
                          F (*out)[3]) {
   const Frame& f = frames[s.frame];
   for (std::uint32_t i = g.begin; i < g.end; ++i) transform(f, m.spheres[i].centre, out[i - s.sphere_begin]);
@@ -159,7 +161,7 @@ inline void groupCentres(const SphereModel& m, const Frame* frames, const Sphere
 
 // Whether one of shape s's inner spheres (centre c, axes rot) reaches kCertainDepth into object o grown by its
 // padding: then the shape itself does, and the exact checker finds the contact.
-inline M innerDeep(const F* c, const F* rot, const SphereShape& s, const SphereObject& o) {
+KERNEL_INLINE M innerDeep(const F* c, const F* rot, const SphereShape& s, const SphereObject& o) {
   const float reach =
       s.inner_radius + o.padding - static_cast<float>(SphereChecker::kMargin + SphereChecker::kCertainDepth);
   if (reach <= 0.0f) return Ops::none();
@@ -180,9 +182,14 @@ inline M innerDeep(const F* c, const F* rot, const SphereShape& s, const SphereO
 // undecided. A search for a colliding state needs no more, and most batches it sends collide. With kCertain
 // (and kStopAtAny) it goes on until some lane is certain, where a shape's inner spheres reach deep into a world
 // object (innerDeep), or the world is done; `certain` gets those lanes.
-template <bool kStopAtAny = false, bool kCertain = false>
-inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullptr) {
+//
+// With kGrown, each shape's tests against the world are grown by grow->shape[i] and each self pair's by
+// grow->pair[k], and a pair with a joint-angle table counts as apart only where every cell within grow->angle[k]
+// of its angle is (SphereChecker::coverBatch).
+template <bool kStopAtAny = false, bool kCertain = false, bool kGrown = false>
+inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullptr, const Growth* grow = nullptr) {
   static_assert(kStopAtAny || !kCertain, "certain lanes are a search's");
+  static_assert(!(kGrown && kCertain), "a grown model's contacts are not certain");
   // Forward kinematics of the frames the shapes hang from, W configurations at once.
   F sq[kDof], cq[kDof];
   for (std::size_t j = 0; j < kDof; ++j) sinCos(q[j], sq[j], cq[j]);
@@ -244,7 +251,8 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
   for (std::size_t i = 0; i < m.shapes.size(); ++i) {
     const SphereShape& s = m.shapes[i];
     if (s.world_begin == s.world_end) continue;
-    const M cluster = s.has_cluster ? near(centre[i], s.cluster, s.bound) : Ops::none();
+    const float gw = kGrown ? grow->shape[i] : 0.0f;
+    const M cluster = s.has_cluster ? near(centre[i], s.cluster, kGrown ? s.bound + gw : s.bound) : Ops::none();
     const bool grouped = s.group_end - s.group_begin > 1;
     bool boxed = false;
     F extent[3], rot[9];
@@ -253,8 +261,9 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
     for (std::uint32_t k = s.world_begin; k < s.world_end; ++k) {
       const SphereObject& o = m.objects[m.world[k]];
       if (o.clustered && !Ops::any(Ops::butNot(cluster, done))) continue;
+      const float pad = kGrown ? o.padding + gw : o.padding;
       // The bounding sphere against the object's bounding box (a cylinder's too: no square root here).
-      M bound = near(centre[i], o, s.bound + o.padding, true);
+      M bound = near(centre[i], o, s.bound + pad, true);
       if (o.clustered) bound = Ops::both(bound, cluster);
       if (!Ops::any(Ops::butNot(bound, done))) continue;
       // The shape's own box (turned), through its world bounding box, against the object's box: much tighter
@@ -263,9 +272,9 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
         shapeExtent(frames[s.frame], s, extent, rot);
         boxed = true;
       }
-      bound = Ops::both(bound, boxesNear(centre[i], extent, o));
+      bound = Ops::both(bound, boxesNear(centre[i], extent, o, pad));
       if (!Ops::any(Ops::butNot(bound, done))) continue;
-      bound = Ops::both(bound, turnedBoxNear(centre[i], rot, s, o));
+      bound = Ops::both(bound, turnedBoxNear(centre[i], rot, s, o, pad));
       if (!Ops::any(Ops::butNot(bound, done))) continue;
       M spheres = Ops::none();
       for (std::uint32_t gi = s.group_begin; gi < s.group_end; ++gi) {
@@ -275,14 +284,14 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
         if (grouped) {
           if (!(group_placed & bit)) transform(frames[s.frame], g.centre, group_centre[gi - s.group_begin]);
           group_placed |= bit;
-          gate = Ops::both(bound, near(group_centre[gi - s.group_begin], o, g.radius + o.padding, true));
+          gate = Ops::both(bound, near(group_centre[gi - s.group_begin], o, g.radius + pad, true));
           if (!Ops::any(Ops::butNot(gate, done))) continue;
         }
         if (!(placed & bit)) groupCentres(m, frames, s, g, a);
         placed |= bit;
         M touch = Ops::none();
         for (std::uint32_t n = g.begin; n < g.end; ++n)
-          touch = Ops::either(touch, near(a[n - s.sphere_begin], o, m.spheres[n].radius + o.padding));
+          touch = Ops::either(touch, near(a[n - s.sphere_begin], o, m.spheres[n].radius + pad));
         spheres = Ops::either(spheres, Ops::both(gate, touch));
       }
       hit = Ops::either(hit, spheres);
@@ -346,14 +355,18 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
     }
     return touch;
   };
-  for (const SelfPair& p : m.self) {
-    M bound = within(centre[p.spheres], centre[p.exact], m.shapes[p.spheres].bound + m.shapes[p.exact].bound + p.padding);
-    if (p.apart) bound = Ops::butNot(bound, Ops::fromBits(apartLanes(p, q[p.joint], W)));
+  for (std::size_t k = 0; k < m.self.size(); ++k) {
+    const SelfPair& p = m.self[k];
+    const float pad = kGrown ? p.padding + grow->pair[k] : p.padding;
+    M bound = within(centre[p.spheres], centre[p.exact], m.shapes[p.spheres].bound + m.shapes[p.exact].bound + pad);
+    if (p.apart)
+      bound = Ops::butNot(bound, Ops::fromBits(kGrown ? apartOverLanes(p, q[p.joint], grow->angle[k], W)
+                                                      : apartLanes(p, q[p.joint], W)));
     if (!Ops::any(Ops::butNot(bound, hit))) continue;
 
-    const M first = side(p.spheres, p.exact, p.padding, bound, true);
+    const M first = side(p.spheres, p.exact, pad, bound, true);
     if (!Ops::any(Ops::butNot(first, hit))) continue;
-    hit = Ops::either(hit, side(p.exact, p.spheres, p.padding, first, false));
+    hit = Ops::either(hit, side(p.exact, p.spheres, pad, first, false));
     if (kStopAtAny ? Ops::any(hit) : Ops::all(hit)) return hit;
   }
   return hit;
@@ -403,4 +416,16 @@ inline std::size_t findCollision(const SphereModel& m, const JointVector* qs, st
     return begin;
   }
   return count;
+}
+
+// SphereChecker::coverBatch: free[i] where qs[i] is free with the model grown as `grow` says.
+inline void grownBatch(const SphereModel& m, const JointVector* qs, std::size_t count, const Growth& grow, bool* free) {
+  for (std::size_t begin = 0; begin < count; begin += W) {
+    const std::size_t n = std::min(W, count - begin);
+    double q[kDof][W];
+    bool ok[W];
+    loadBatch(qs + begin, n, q, ok);
+    const M hit = collides<false, false, true>(m, q, nullptr, &grow);
+    for (std::size_t l = 0; l < n; ++l) free[begin + l] = ok[l] && !Ops::lane(hit, l);
+  }
 }

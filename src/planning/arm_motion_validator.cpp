@@ -251,24 +251,87 @@ bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::
   const JointVector a = toJointVector(s1), b = toJointVector(s2);
   JointVector motion{};
   for (std::size_t j = 0; j < kDof; ++j) motion[j] = b[j] - a[j];
-  // Depth-first bisection of the unknown states 1 .. n-1. A bound at the middle state m of an interval holds on
-  // both sides of m (it depends on |dq| only), so one query can clear the whole interval; `enough` tells the
-  // checker how much would, which lets it skip the pairs that cannot matter. The stack starts with the (at most
-  // 8) intervals between the probes, and each split adds at most one entry per level: 8 + log2(n) + 1 < 48.
-  struct Interval {
-    unsigned int lo, hi;
-  };
-  // The coarse probes' states are known valid: the bisection starts from the intervals between them.
-  std::array<Interval, 48> stack;
-  std::size_t top = 0;
+  // The coarse probes' states are known valid: the unknown states are the (at most 8) intervals between them.
+  std::array<Interval, kMaxStretches> pending;
+  std::size_t count = 0;
   unsigned int lo = 1;
   for (const double t : kProbeOrder) {
     const unsigned int i = static_cast<unsigned int>(std::lround(t * n));
     if (i < lo || i >= n) continue;
-    if (i > lo) stack[top++] = Interval{lo, i - 1};
+    if (i > lo) pending[count++] = Interval{lo, i - 1};
     lo = i + 1;
   }
-  if (lo <= n - 1) stack[top++] = Interval{lo, n - 1};
+  if (lo <= n - 1) pending[count++] = Interval{lo, n - 1};
+  if (spheres_ && n <= kMaxCoveredStates) return coverStretches(s1, s2, n, a, motion, pending.data(), count);
+  for (std::size_t k = 0; k < count; ++k)
+    if (!bisectInterval(s1, s2, n, a, motion, pending[k])) return false;
+  return true;
+}
+
+bool ArmMotionValidator::coverStretches(const ob::State* s1, const ob::State* s2, unsigned int n,
+                                        const JointVector& a, const JointVector& motion, Interval* pending,
+                                        std::size_t count) const {
+  // Rounds over the pending intervals, eight at a time: each one's middle state with the sphere model grown over
+  // the interval (SphereChecker::coverBatch, for the largest reach of the eight); an interval it calls free is
+  // done. The others have their middle checked (the spheres, FCL deciding what they flag) and their halves go to
+  // the next round or, below kGrownFrom states, to the bisection.
+  constexpr std::size_t kBatch = 8;
+  std::array<Interval, kMaxStretches> next;
+  ob::State* probe = si_->allocState();
+  const auto exactCollides = [this](const JointVector& q) { return !checker_->isValid(q); };
+  std::uint64_t exact = 0, checked = 0, skipped = 0;
+  bool valid = true;
+  while (valid && count > 0) {
+    std::size_t nexts = 0;
+    for (std::size_t begin = 0; valid && begin < count; begin += kBatch) {
+      const std::size_t batch = std::min(kBatch, count - begin);
+      std::array<JointVector, kBatch> middle, failed;
+      std::array<unsigned int, kBatch> at{};
+      unsigned int reach = 0;
+      for (std::size_t l = 0; l < batch; ++l) {
+        const Interval& v = pending[begin + l];
+        at[l] = v.lo + (v.hi - v.lo) / 2;
+        reach = std::max({reach, at[l] - v.lo, v.hi - at[l]});
+        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(at[l]) / n, probe);
+        middle[l] = toJointVector(probe);
+      }
+      bool free[kBatch];
+      spheres_->coverBatch(middle.data(), batch, motion, static_cast<double>(reach) / n, free);
+      std::size_t fails = 0;
+      for (std::size_t l = 0; l < batch; ++l) {
+        if (free[l]) skipped += pending[begin + l].hi - pending[begin + l].lo + 1;
+        else failed[fails++] = middle[l];
+      }
+      checked += fails;
+      valid = fails == 0 || !exactCollisionAmong(*spheres_, failed.data(), fails, exactCollides, exact);
+      for (std::size_t l = 0; valid && l < batch; ++l) {
+        if (free[l]) continue;
+        const Interval& v = pending[begin + l];
+        for (const Interval h : {Interval{v.lo, at[l] - 1}, Interval{at[l] + 1, v.hi}}) {
+          if (h.lo > h.hi) continue;
+          if (h.hi - h.lo + 1 >= kGrownFrom) next[nexts++] = h;
+          else if (!(valid = bisectInterval(s1, s2, n, a, motion, h))) break;
+        }
+      }
+    }
+    std::copy(next.begin(), next.begin() + static_cast<std::ptrdiff_t>(nexts), pending);
+    count = nexts;
+  }
+  si_->freeState(probe);
+  raked_.fetch_add(checked, std::memory_order_relaxed);
+  raked_exact_.fetch_add(exact, std::memory_order_relaxed);
+  skipped_.fetch_add(skipped, std::memory_order_relaxed);
+  return valid;
+}
+
+bool ArmMotionValidator::bisectInterval(const ob::State* s1, const ob::State* s2, unsigned int n,
+                                        const JointVector& a, const JointVector& motion, Interval start) const {
+  // Depth-first bisection. A bound at the middle state m of an interval holds on both sides of m (it depends on
+  // |dq| only), so one query can clear the whole interval; `enough` tells the checker how much would, which lets
+  // it skip the pairs that cannot matter. Each split adds at most one entry per level: 1 + log2(n) + 1 < 48.
+  std::array<Interval, 48> stack;
+  std::size_t top = 0;
+  stack[top++] = start;
   ob::State* probe = si_->allocState();
   std::array<JointVector, kWindow> window;
   std::uint64_t exact = 0, raked = 0;

@@ -32,7 +32,8 @@ namespace puma_blocks {
 /// colliding configuration into a free one. World objects must be axis-aligned boxes or upright cylinders in
 /// the world frame (as scenarios have them); other scenes throw InputError at construction.
 ///
-/// Thread safety: const members may be called concurrently. isValid, isValidBatch and findCollision allocate nothing.
+/// Thread safety: const members may be called concurrently. isValid, isValidBatch, findCollision and coverBatch
+/// allocate nothing.
 class SphereChecker {
  public:
   /// Which kernel runs the batches.
@@ -75,6 +76,14 @@ class SphereChecker {
   /// joint-angle tables left out): where it calls a configuration free, every configuration at which no point
   /// of the arm or the held block lies more than `delta` from where it is here is free.
   SphereChecker inflated(double delta) const;
+  /// Whole stretches of one motion at once: free[i] true (i < count) only where every configuration
+  /// qs[i] + t dq with |t| <= fraction is free as isValid judges it. Each shape's tests against the world are grown
+  /// by how far such a stretch can move it (fraction times the sum over joints of |dq_j| times its reach from
+  /// joint j's axis, the CollisionChecker's), each self pair's by how far it can close (the same over the joints
+  /// turning one shape against the other), and a pair that one joint alone turns counts as apart only where its
+  /// table calls apart every cell the stretch's angles of that joint fall in. Computed in batches of lanes();
+  /// all false for non-finite input or a model with more than 256 self pairs. Allocation-free.
+  void coverBatch(const JointVector* qs, std::size_t count, const JointVector& dq, double fraction, bool* free) const;
   /// The kernel in use (Scalar or Avx2).
   Kernel kernel() const;
   /// Configurations per batch of that kernel: 8 (AVX2) or 1.

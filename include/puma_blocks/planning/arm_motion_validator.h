@@ -84,9 +84,28 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   // invalid state, or n + 1 when all are valid. `check_last` false: state n is known valid.
   unsigned int firstInvalid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n,
                             bool check_last) const;
-  // Whether states 1 .. n-1 of s1 -> s2 are all valid (conservative advancement, bisection order; with the sphere
-  // model, the states about a bound that allows next to no skip are checked in one sphere search).
+  // States i..j (inclusive) of a motion.
+  struct Interval {
+    unsigned int lo, hi;
+  };
+  // Whether states 1 .. n-1 of s1 -> s2 are all valid: with the sphere model, stretches proven free by the model
+  // grown over them (coverStretches); the rest by conservative advancement in bisection order (bisectInterval).
   bool intermediateStatesValid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
+  // Whether every state of pending[0 .. count) (intervals of the n states of s1 -> s2, a = s1's joints, motion =
+  // s2 - s1) is valid: stretches proven free by the sphere model grown over them, the middles of the others
+  // checked, down to intervals of kGrownFrom states, which go to bisectInterval. `pending` is its scratch: it
+  // needs room for kMaxStretches intervals.
+  bool coverStretches(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n, const JointVector& a,
+                      const JointVector& motion, Interval* pending, std::size_t count) const;
+  // Whether every state of `start` is valid (a = s1's joints): conservative advancement, bisection order; with
+  // the sphere model, the states about a bound that allows next to no skip are checked in one sphere search.
+  bool bisectInterval(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n, const JointVector& a,
+                      const JointVector& motion, Interval start) const;
+  // Motions of at most this many states are covered by stretches (coverStretches): a round then holds at most
+  // kMaxStretches intervals (each of at least kGrownFrom states; 8 at first).
+  static constexpr unsigned int kMaxCoveredStates = 4096;
+  static constexpr unsigned int kGrownFrom = 4;
+  static constexpr std::size_t kMaxStretches = kMaxCoveredStates / kGrownFrom + 8;
   // Intervals reaching fewer states than this from their middle are checked state by state (measured on the
   // across-the-wall query: 1 and 3 were no faster).
   static constexpr unsigned int kBoundFrom = 2;
