@@ -1,6 +1,6 @@
 // ArmMotionValidator with conservative advancement (built with the collision checker) against the validator
 // that checks every state (built with the reach bounds only) and against a check 10 times finer: same answers
-// on random motions, never accepting one with a colliding state, and far fewer validity checks. Raked checking with
+// on random motions, never accepting one with a colliding state, and far fewer validity checks. Checking with
 // the sphere model (the validator built with a SphereChecker) gives the same answers too.
 
 #include <gtest/gtest.h>
@@ -125,7 +125,7 @@ TEST(ConservativeAdvancement, SameAnswersAsCheckingEveryStateAndNeverAcceptsACol
   }
 }
 
-TEST(RakedMotionChecking, SameAnswersAsCheckingEveryStateWithFcl) {
+TEST(SphereMotionChecking, SameAnswersAsCheckingEveryStateWithFcl) {
   onSeedScenes([](const ValidatorSetup& setup) {
     std::mt19937_64 rng(11);
     ob::ScopedState<> s1(setup.si), s2(setup.si);
@@ -145,10 +145,10 @@ TEST(RakedMotionChecking, SameAnswersAsCheckingEveryStateWithFcl) {
   });
 }
 
-// Motions of up to about the raked length from valid states within 2 cm of the world, many of them brushing it:
-// the raking with its coarse pass (every third state with the spheres grown by a step, then only the states left
-// uncovered) answers as checking every state with FCL. It fails when the coarse pass vouches for every state.
-TEST(RakedMotionChecking, MotionsNearContactAnswerAsEveryState) {
+// Motions of up to a few hundred states from valid states within 2 cm of the world, many of them brushing it:
+// the sphere checking (stretches proven free by the model grown over them, the middles of the others checked,
+// the last few states in sphere windows) answers as checking every state with FCL.
+TEST(SphereMotionChecking, MotionsNearContactAnswerAsEveryState) {
   onSeedScenes([](const ValidatorSetup& setup) {
     std::mt19937_64 rng(23);
     std::normal_distribution<double> normal(0.0, 1.0);
@@ -172,11 +172,11 @@ TEST(RakedMotionChecking, MotionsNearContactAnswerAsEveryState) {
   });
 }
 
-// Motions longer than the raked length from valid states within 2 cm of the world: between the sphere probes,
+// Motions of more than 300 states from valid states within 2 cm of the world: between the sphere probes,
 // stretches proven free by the sphere model grown over them, the middles of the others checked, and the last
 // few states by conservative advancement or sphere windows. The answers stay those of checking every state with
 // FCL. It fails when no motion reached the spheres beyond its probes.
-TEST(RakedMotionChecking, LongMotionsNearContactAnswerAsEveryState) {
+TEST(SphereMotionChecking, LongMotionsNearContactAnswerAsEveryState) {
   onSeedScenes([](const ValidatorSetup& setup) {
     std::mt19937_64 rng(29);
     std::normal_distribution<double> normal(0.0, 1.0);
@@ -194,7 +194,7 @@ TEST(RakedMotionChecking, LongMotionsNearContactAnswerAsEveryState) {
         b[j] = std::clamp(b[j] + 0.8 * normal(rng), joint.lower, joint.upper);
         sweep += std::abs(b[j] - a[j]) * reach[j];
       }
-      if (sweep < 300 * kMaxStep) continue;  // raked whole below 256 states
+      if (sweep < 300 * kMaxStep) continue;
       ++k;
       fromJointVector(a, s1.get());
       fromJointVector(b, s2.get());

@@ -20,21 +20,6 @@ namespace {
 // (most motions RRTConnect tries collide, and most of those at a probe), cut the exact checks of its runs by
 // an eighth for the same paths; RRT's rose a little, its s2 colliding more often (benchmarks/README.md).
 constexpr double kProbes[] = {0.75, 0.5, 0.875, 1.0, 0.25, 0.625, 0.375, 0.125};
-// With the sphere model, motions of at most this many states are raked (every state, eight at a time), longer
-// ones left to conservative advancement after the sphere probes: a long motion through open space is proven free
-// by a few bounds, where raking would check thousands of states. Measured on seed-5 (benchmarks/README.md): 16,
-// 64, 256 and 1024 gave solve's planning 81-117, 110-117, 92-99 and 82-100 ms, RRTConnect across the wall 3.6-3.9,
-// 3.6-4.4, 3.6-3.9 and 6.7-6.9 ms (FCL alone: 139-157 and 3.5-4.0 ms).
-constexpr unsigned int kRakedStates = 256;
-// Before raking, every third state (s1 among them) with the spheres grown by one step's reach (5 mm by default):
-// each state of the motion is within one step of one of them, and a state within a step of a free one is free.
-// Most motions the planners' shortening tries are free, and this checks a third of their states; the raking
-// then checks only the states no free coarse state vouches for. Measured on seed-5's solve (callgrind,
-// instructions), when a failed pass still raked every state: strides 2, 3, 4, 5, 6 (growth 1, 1, 2, 2, 3 steps)
-// gave 439.7, 430.5, 435.6, 432.8 and 459.1 M against 460.9 M without; raking only the states left uncovered,
-// strides 3, 5 and 7 gave 409.5, 409.1 and 439.1 M.
-constexpr unsigned int kCoarseStride = 3;
-constexpr unsigned int kCoarseReach = kCoarseStride / 2;  // steps
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 // Conservative advancement with the sphere model: where a bound allows fewer than kSmallSkip states either side,
 // the kWindow states about it go to the spheres at once (intermediateStatesValid). Measured on the across-the-wall
@@ -95,85 +80,6 @@ ArmMotionValidator::ArmMotionValidator(const ob::SpaceInformationPtr& si,
                                        std::shared_ptr<const SphereChecker> spheres, double max_step)
     : ArmMotionValidator(si, std::move(checker), max_step) {
   spheres_ = std::move(spheres);
-  if (spheres_) coarse_ = std::make_shared<const SphereChecker>(spheres_->inflated(kCoarseReach * max_step_));
-}
-
-bool ArmMotionValidator::rakedMotionValid(const ob::State* s1, const ob::State* s2, unsigned int n) const {
-  constexpr std::size_t kBatch = 8;
-  std::array<JointVector, kBatch> qs;
-  const std::size_t lanes = std::min(kBatch, std::max<std::size_t>(1, spheres_->lanes()));
-  std::size_t filled = 0;
-  std::uint64_t exact = 0, checked = 0;
-  ob::State* probe = si_->allocState();
-  const auto exactCollides = [this](const JointVector& q) { return !checker_->isValid(q); };
-  // Checks the states gathered so far; false when one of them collides (as the exact checker judges it).
-  const auto flush = [&]() {
-    checked += filled;
-    const bool ok = !exactCollisionAmong(*spheres_, qs.data(), filled, exactCollides, exact);
-    filled = 0;
-    return ok;
-  };
-  std::array<bool, kRakedStates + 1> covered{};
-  const auto add = [&](unsigned int i) {
-    if (covered[i]) return true;
-    si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
-    qs[filled++] = toJointVector(probe);
-    return filled < lanes || flush();
-  };
-  if (coarseCover(s1, s2, n, covered.data())) {
-    si_->freeState(probe);
-    return true;
-  }
-  // The states no coarse state vouches for, coarse to fine: s2, then every state at a multiple of 2^k not yet
-  // taken, for k falling to 0.
-  unsigned int top = 1;
-  while (top * 2 <= n) top *= 2;
-  bool valid = add(n);
-  for (unsigned int stride = top; valid && stride >= 1; stride /= 2) {
-    for (unsigned int i = stride; valid && i < n; i += stride) {
-      if (stride != top && (i / stride) % 2 == 0) continue;  // taken at a coarser stride
-      valid = add(i);
-    }
-  }
-  if (valid && filled > 0) valid = flush();
-  si_->freeState(probe);
-  raked_.fetch_add(checked, std::memory_order_relaxed);
-  raked_exact_.fetch_add(exact, std::memory_order_relaxed);
-  return valid;
-}
-
-bool ArmMotionValidator::coarseCover(const ob::State* s1, const ob::State* s2, unsigned int n, bool* covered) const {
-  std::array<JointVector, kMaxSearch> qs;
-  std::array<unsigned int, kMaxSearch> index{};
-  std::array<bool, kMaxSearch> free{};
-  const JointVector a = toJointVector(s1), b = toJointVector(s2);
-  std::size_t filled = 0;
-  bool all = true;
-  const auto flush = [&]() {
-    coarse_->isValidBatch(qs.data(), filled, free.data());
-    for (std::size_t k = 0; k < filled; ++k) {
-      if (!free[k]) {
-        all = false;
-        continue;
-      }
-      const unsigned int c = index[k];
-      for (unsigned int i = c > kCoarseReach ? c - kCoarseReach : 0; i <= std::min(n, c + kCoarseReach); ++i)
-        covered[i] = true;
-    }
-    filled = 0;
-  };
-  // States i / n as the raking interpolates them (RealVectorStateSpace::interpolate).
-  for (unsigned int i = 0;; i = std::min(i + kCoarseStride, n)) {
-    const double t = static_cast<double>(i) / n;
-    for (std::size_t j = 0; j < kDof; ++j) qs[filled][j] = a[j] + (b[j] - a[j]) * t;
-    index[filled++] = i;
-    if (filled == kMaxSearch || i == n) flush();
-    if (i == n) break;
-  }
-  if (all) return true;
-  for (unsigned int i = 1; i <= n; ++i)
-    if (!covered[i]) return false;
-  return true;
 }
 
 bool ArmMotionValidator::collidesAtSphereProbes(const ob::State* s1, const ob::State* s2, unsigned int n) const {
@@ -464,7 +370,7 @@ bool ArmMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) c
   const unsigned int n = stepCount(a, b);
   if (spheres_ && n >= 2)
     return si_->satisfiesBounds(s2) && !collidesAtSphereProbes(s1, s2, n) &&
-           (n > kRakedStates ? intermediateStatesValid(s1, s2, n) : rakedMotionValid(s1, s2, n));
+           intermediateStatesValid(s1, s2, n);
   // s2 is checked among the coarse probes (see kProbes).
   if (checker_ && n >= 2) return !collidesAtCoarseProbes(s1, s2, n) && intermediateStatesValid(s1, s2, n);
   if (!si_->isValid(s2)) return false;

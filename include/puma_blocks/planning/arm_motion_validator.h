@@ -43,11 +43,12 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   ArmMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionChecker> checker,
                      double max_step);
   /// With the sphere model (built from `checker`): checkMotion(s1, s2) checks the coarse probes' states in one
-  /// sphere batch, then, for a motion of at most a few hundred states, rakes all n states, coarse to fine (s2,
-  /// then the states 2^k apart for falling k), a batch of SphereChecker::lanes() at a time; a longer one is left
-  /// to conservative advancement. Every state the spheres call colliding is confirmed with `checker`, so the
-  /// answer is again that of checking all n states with `checker`. checkMotion(s1, s2, last_valid) stays
-  /// conservative advancement.
+  /// sphere search, then clears the intervals between them stretch by stretch, eight at a time: a stretch whose
+  /// middle state is free for the model grown over the stretch (SphereChecker::coverBatch) is free; the others
+  /// have their middle checked and are halved, down to a few states, checked in sphere windows (conservative
+  /// advancement only for motions of more than kMaxCoveredStates states). Every state the spheres call colliding
+  /// is confirmed with `checker`, so the answer is again that of checking all n states with `checker`.
+  /// checkMotion(s1, s2, last_valid) stays conservative advancement.
   ArmMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionChecker> checker,
                      std::shared_ptr<const SphereChecker> spheres, double max_step);
 
@@ -64,11 +65,11 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   std::uint64_t displacementQueries() const { return displacement_queries_.load(std::memory_order_relaxed); }
   /// Intermediate states proven free by a safe displacement and not checked.
   std::uint64_t skippedStates() const { return skipped_.load(std::memory_order_relaxed); }
-  /// States checked by the sphere model in batches (the probes, raked checking and the windows of conservative
-  /// advancement), and those of them FCL was asked about.
+  /// States checked by the sphere model in batches (the probes, the stretches' middles and the windows), and
+  /// those of them FCL was asked about.
   std::uint64_t rakedStates() const { return raked_.load(std::memory_order_relaxed); }
   std::uint64_t rakedExactChecks() const { return raked_exact_.load(std::memory_order_relaxed); }
-  /// The sphere model motions are raked with; null without one.
+  /// The sphere model motions are checked with; null without one.
   const SphereChecker* spheres() const { return spheres_.get(); }
 
   /// \brief A cheap first look at the polyline through `points` (count >= 2), for searches that try many: its
@@ -102,7 +103,12 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   bool bisectInterval(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n, const JointVector& a,
                       const JointVector& motion, Interval start) const;
   // Motions of at most this many states are covered by stretches (coverStretches): a round then holds at most
-  // kMaxStretches intervals (each of at least kGrownFrom states; 8 at first).
+  // kMaxStretches intervals (each of at least kGrownFrom states; 8 at first). kGrownFrom measured on the
+  // across-the-wall query (bench_planning, spheres, 200 plans, callgrind), when motions of up to 256 states were
+  // still raked: 2, 4, 8, 16, 32, 64, 128 gave 1,740, 1,747, 1,761, 1,807, 1,882, 1,938, 1,944 M instructions
+  // (2,347 M with conservative advancement alone). Covering the short motions too, instead of raking them after a
+  // coarse pass with the model grown by one step, then took seed-5's solve from 413.7 to 411.9 M and the query to
+  // 1,612.6 M (raking up to 16 or 64 states: 413.3 and 414.3 M).
   static constexpr unsigned int kMaxCoveredStates = 4096;
   static constexpr unsigned int kGrownFrom = 4;
   static constexpr std::size_t kMaxStretches = kMaxCoveredStates / kGrownFrom + 8;
@@ -116,18 +122,11 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   bool collidesAtCoarseProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
   // The coarse probes' states in one sphere batch, those the spheres call colliding confirmed exactly.
   bool collidesAtSphereProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
-  // Checks every kCoarseStride-th state of s1 -> s2 (s1 and s2 among them) with coarse_ and sets covered[i]
-  // (i in 0..n, n <= kRakedStates) for the states within kCoarseReach steps of a free one: those are free, for
-  // the exact checker too. True when states 1..n are all covered.
-  bool coarseCover(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n, bool* covered) const;
-  // Raked checking of states 1..n of s1 -> s2 with the sphere model (see the constructor).
-  bool rakedMotionValid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
 
   std::array<double, kDof> reach_;
   double max_step_;
   std::shared_ptr<const CollisionChecker> checker_;  // null: check every state
-  std::shared_ptr<const SphereChecker> spheres_;     // non-null: raked checking
-  std::shared_ptr<const SphereChecker> coarse_;      // spheres_ inflated by kCoarseReach steps (coarseFree)
+  std::shared_ptr<const SphereChecker> spheres_;     // non-null: the sphere model checks first
   mutable std::atomic<std::uint64_t> checks_{0};
   mutable std::atomic<std::uint64_t> displacement_queries_{0};
   mutable std::atomic<std::uint64_t> skipped_{0};
