@@ -16,9 +16,10 @@ namespace puma_blocks {
 /// \brief How a planner's states are checked.
 enum class StateChecker {
   Fcl,  ///< the exact CollisionChecker (FCL's narrow phase), motions by conservative advancement
-  /// Motions raked with the sphere model (SphereChecker, a batch of SIMD lanes at a time, ArmMotionValidator): a
-  /// state the spheres call free is free, one they call colliding is confirmed by the exact checker, so the
-  /// answers, and with them the paths, are the same as Fcl's. Single states are checked as with Fcl.
+  /// Motions checked with the sphere model (SphereChecker, a batch of SIMD lanes at a time, ArmMotionValidator:
+  /// probes, then stretches proven free by the model grown over them): a state or stretch the spheres call free
+  /// is free, a state they call colliding is confirmed by the exact checker, so the answers, and with them the
+  /// paths, are the same as Fcl's. Single states are checked as with Fcl.
   Spheres
 };
 
