@@ -66,27 +66,27 @@ KERNEL_INLINE M near(const F* p, const SphereObject& o, float reach, bool as_box
   return Ops::le(d2, Ops::set(r * r));
 }
 
-// The rotation of shape s's own frame (columns: its axes in the world).
-KERNEL_INLINE void shapeRotation(const Frame& f, const SphereShape& s, F* rot) {
-  if (!s.turned) {
-    for (int k = 0; k < 9; ++k) rot[k] = f.r[k];
-    return;
-  }
+// The rotation of shape s's own frame (columns: its axes in the world): its link frame's own where the shape is
+// not turned in it (no copy), else computed into `buffer`.
+KERNEL_INLINE const F* shapeRotation(const Frame& f, const SphereShape& s, F* buffer) {
+  if (!s.turned) return f.r;
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k)
-      rot[3 * r + k] = Ops::add(Ops::add(Ops::mul(f.r[3 * r], Ops::set(s.rotation[k])),
-                                         Ops::mul(f.r[3 * r + 1], Ops::set(s.rotation[3 + k]))),
-                                Ops::mul(f.r[3 * r + 2], Ops::set(s.rotation[6 + k])));
+      buffer[3 * r + k] = Ops::add(Ops::add(Ops::mul(f.r[3 * r], Ops::set(s.rotation[k])),
+                                            Ops::mul(f.r[3 * r + 1], Ops::set(s.rotation[3 + k]))),
+                                   Ops::mul(f.r[3 * r + 2], Ops::set(s.rotation[6 + k])));
+  return buffer;
 }
 
 // Half edges of the world-axis box around shape s (its primitive's box turned by its pose), and that pose's
-// rotation (its axes' columns).
-KERNEL_INLINE void shapeExtent(const Frame& f, const SphereShape& s, F* extent, F* rot) {
-  shapeRotation(f, s, rot);
+// rotation (its axes' columns; see shapeRotation).
+KERNEL_INLINE const F* shapeExtent(const Frame& f, const SphereShape& s, F* extent, F* buffer) {
+  const F* rot = shapeRotation(f, s, buffer);
   const float* h = s.box_half;
   for (int r = 0; r < 3; ++r)
     extent[r] = Ops::add(Ops::add(Ops::mul(Ops::abs(rot[3 * r]), Ops::set(h[0])), Ops::mul(Ops::abs(rot[3 * r + 1]), Ops::set(h[1]))),
                          Ops::mul(Ops::abs(rot[3 * r + 2]), Ops::set(h[2])));
+  return rot;
 }
 
 // Whether the object's box, grown by its padding, reaches the shape's own (turned) box along each of that box's
@@ -204,11 +204,13 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
       const Frame& p = frames[l.parent];
       transform(p, l.translation, f.t);
       if (l.permutation) {
-        for (int c = 0; c < 3; ++c)
-          for (int r = 0; r < 3; ++r) {
-            const F v = p.r[3 * r + l.perm_axis[c]];
-            f.r[3 * r + c] = l.perm_negate[c] ? Ops::neg(v) : v;
-          }
+        for (int c = 0; c < 3; ++c) {  // column c is +/- the parent's column perm_axis[c]
+          const F* from = p.r + l.perm_axis[c];
+          if (l.perm_negate[c])
+            for (int r = 0; r < 3; ++r) f.r[3 * r + c] = Ops::neg(from[3 * r]);
+          else
+            for (int r = 0; r < 3; ++r) f.r[3 * r + c] = from[3 * r];
+        }
       } else {
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c)
@@ -255,7 +257,8 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
     const M cluster = s.has_cluster ? near(centre[i], s.cluster, kGrown ? s.bound + gw : s.bound) : Ops::none();
     const bool grouped = s.group_end - s.group_begin > 1;
     bool boxed = false;
-    F extent[3], rot[9];
+    F extent[3], rot_buffer[9];
+    const F* rot = nullptr;
     std::uint32_t placed = 0, group_placed = 0;  // bit g: group g's sphere centres, its own centre computed
     F group_centre[collision_detail::kMaxSpheresPerShape][3];
     for (std::uint32_t k = s.world_begin; k < s.world_end; ++k) {
@@ -269,7 +272,7 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
       // The shape's own box (turned), through its world bounding box, against the object's box: much tighter
       // than the bounding sphere for the long links.
       if (!boxed) {
-        shapeExtent(frames[s.frame], s, extent, rot);
+        rot = shapeExtent(frames[s.frame], s, extent, rot_buffer);
         boxed = true;
       }
       bound = Ops::both(bound, boxesNear(centre[i], extent, o, pad));
@@ -313,8 +316,8 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
   const auto side = [&](std::size_t spheres_of, std::size_t exact, float padding, M gate, bool boxes) -> M {
     const SphereShape& ss = m.shapes[spheres_of];
     const SphereShape& se = m.shapes[exact];
-    F rot[9];  // the exact shape's axes in the world
-    shapeRotation(frames[se.frame], se, rot);
+    F rot_buffer[9];
+    const F* rot = shapeRotation(frames[se.frame], se, rot_buffer);  // the exact shape's axes in the world
     const F* ce = centre[exact];
     const auto local = [&](const F* x, F* out) {
       const F d[3] = {Ops::sub(x[0], ce[0]), Ops::sub(x[1], ce[1]), Ops::sub(x[2], ce[2])};
@@ -327,8 +330,8 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
     M close = Ops::both(gate, near(lc, se.exact, ss.bound + padding, true));
     if (!Ops::any(Ops::butNot(close, hit))) return Ops::none();
     if (boxes) {
-      F rs[9];
-      shapeRotation(frames[ss.frame], ss, rs);
+      F rs_buffer[9];
+      const F* rs = shapeRotation(frames[ss.frame], ss, rs_buffer);
       close = Ops::both(close, boxesMeet(centre[exact], rot, se.box_half, centre[spheres_of], rs, ss.box_half, padding));
       if (!Ops::any(Ops::butNot(close, hit))) return Ops::none();
     }
