@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -416,6 +417,11 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
     m.shapes.push_back(s);
   }
   if (pair != c.world_pairs.size()) throw InputError("SphereChecker", "world pairs", "are not grouped by shape");
+  // The kernel stops at a shape's first clustered object its cluster rules out: those must come last.
+  for (const SphereShape& s : m.shapes)
+    for (std::uint32_t k = s.world_begin; k + 1 < s.world_end; ++k)
+      if (m.objects[m.world[k]].clustered && !m.objects[m.world[k + 1]].clustered)
+        throw std::logic_error("SphereChecker: the blocks must be the last world objects of each shape");
   for (const ShapePair& p : c.self_pairs) {
     SelfPair s;
     const bool a_spheres = m.shapes[p.a].bound <= m.shapes[p.b].bound;

@@ -263,7 +263,8 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
     F group_centre[collision_detail::kMaxSpheresPerShape][3];
     for (std::uint32_t k = s.world_begin; k < s.world_end; ++k) {
       const SphereObject& o = m.objects[m.world[k]];
-      if (o.clustered && !Ops::any(Ops::butNot(cluster, done))) continue;
+      // The blocks come last, and the lanes done only grow: where the cluster leaves none, no block can.
+      if (o.clustered && !Ops::any(Ops::butNot(cluster, done))) break;
       const float pad = kGrown ? o.padding + gw : o.padding;
       // The bounding sphere against the object's bounding box (a cylinder's too: no square root here).
       M bound = near(centre[i], o, s.bound + pad, true);
