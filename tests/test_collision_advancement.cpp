@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <random>
 
 #include <ompl/base/ScopedState.h>
@@ -145,48 +146,56 @@ TEST(SphereMotionChecking, SameAnswersAsCheckingEveryStateWithFcl) {
   });
 }
 
-// Motions of up to a few hundred states from valid states within 2 cm of the world, many of them brushing it:
-// the sphere checking (stretches proven free by the model grown over them, the middles of the others checked,
-// the last few states in sphere windows) answers as checking every state with FCL.
+// Motions from valid states within 2 cm of the world to the ends `end(a)` draws (none: draw again): the validator
+// with spheres answers as the one checking every state with FCL. Returns how many were valid and how many not.
+template <class End>
+std::pair<int, int> nearContactMotions(const ValidatorSetup& setup, std::mt19937_64& rng, int count, End end) {
+  ob::ScopedState<> s1(setup.si), s2(setup.si);
+  int valid = 0, invalid = 0;
+  for (int k = 0; k < count;) {
+    const JointVector a = test::randomConfiguration(*puma(), rng);
+    if (!setup.checker->isValid(a) || setup.checker->clearance(a) > 0.02) continue;
+    const std::optional<JointVector> b = end(a);
+    if (!b) continue;
+    ++k;
+    fromJointVector(a, s1.get());
+    fromJointVector(*b, s2.get());
+    const bool every = setup.every_state->checkMotion(s1.get(), s2.get());
+    EXPECT_EQ(setup.raked->checkMotion(s1.get(), s2.get()), every) << "motion " << k;
+    valid += every;
+    invalid += !every;
+  }
+  return {valid, invalid};
+}
+
+// Motions of up to a few hundred states, many of them brushing the world: the sphere checking (stretches proven
+// free by the model grown over them, the middles of the others checked, the last few states in sphere windows)
+// answers as checking every state with FCL.
 TEST(SphereMotionChecking, MotionsNearContactAnswerAsEveryState) {
   onSeedScenes([](const ValidatorSetup& setup) {
     std::mt19937_64 rng(23);
     std::normal_distribution<double> normal(0.0, 1.0);
-    ob::ScopedState<> s1(setup.si), s2(setup.si);
-    int valid = 0, invalid = 0;
-    for (int k = 0; k < 400;) {
-      const JointVector a = test::randomConfiguration(*puma(), rng);
-      if (!setup.checker->isValid(a) || setup.checker->clearance(a) > 0.02) continue;
-      ++k;
+    const auto [valid, invalid] = nearContactMotions(setup, rng, 400, [&](const JointVector& a) {
       JointVector b = a;
       for (std::size_t j = 0; j < kDof; ++j) b[j] += 0.3 * normal(rng);
-      fromJointVector(a, s1.get());
-      fromJointVector(b, s2.get());
-      const bool every = setup.every_state->checkMotion(s1.get(), s2.get());
-      EXPECT_EQ(setup.raked->checkMotion(s1.get(), s2.get()), every) << "motion " << k;
-      valid += every;
-      invalid += !every;
-    }
+      return std::optional<JointVector>(b);
+    });
     EXPECT_GT(valid, 100);
     EXPECT_GT(invalid, 40);
   });
 }
 
-// Motions of more than 300 states from valid states within 2 cm of the world: between the sphere probes,
-// stretches proven free by the sphere model grown over them, the middles of the others checked, and the last
-// few states by conservative advancement or sphere windows. The answers stay those of checking every state with
-// FCL. It fails when no motion reached the spheres beyond its probes.
+// Motions of more than 300 states: between the sphere probes, stretches proven free by the sphere model grown over
+// them, the middles of the others checked, and the last few states by conservative advancement or sphere windows.
+// The answers stay those of checking every state with FCL. It fails when no motion reached the spheres beyond its
+// probes.
 TEST(SphereMotionChecking, LongMotionsNearContactAnswerAsEveryState) {
   onSeedScenes([](const ValidatorSetup& setup) {
     std::mt19937_64 rng(29);
     std::normal_distribution<double> normal(0.0, 1.0);
-    ob::ScopedState<> s1(setup.si), s2(setup.si);
     const auto& reach = setup.checker->jointReach();
-    int valid = 0, invalid = 0;
     const std::uint64_t raked_before = setup.raked->rakedStates();
-    for (int k = 0; k < 150;) {
-      const JointVector a = test::randomConfiguration(*puma(), rng);
-      if (!setup.checker->isValid(a) || setup.checker->clearance(a) > 0.02) continue;
+    const auto [valid, invalid] = nearContactMotions(setup, rng, 150, [&](const JointVector& a) {
       JointVector b = a;
       double sweep = 0.0;
       for (std::size_t j = 0; j < kDof; ++j) {  // within the limits: every motion reaches the probes
@@ -194,15 +203,8 @@ TEST(SphereMotionChecking, LongMotionsNearContactAnswerAsEveryState) {
         b[j] = std::clamp(b[j] + 0.8 * normal(rng), joint.lower, joint.upper);
         sweep += std::abs(b[j] - a[j]) * reach[j];
       }
-      if (sweep < 300 * kMaxStep) continue;
-      ++k;
-      fromJointVector(a, s1.get());
-      fromJointVector(b, s2.get());
-      const bool every = setup.every_state->checkMotion(s1.get(), s2.get());
-      EXPECT_EQ(setup.raked->checkMotion(s1.get(), s2.get()), every) << "motion " << k;
-      valid += every;
-      invalid += !every;
-    }
+      return sweep < 300 * kMaxStep ? std::nullopt : std::optional<JointVector>(b);
+    });
     EXPECT_GT(valid, 10);
     EXPECT_GT(invalid, 40);
     // Eight probes a motion (a motion this long has no two at one state): more states checked by the spheres

@@ -71,28 +71,11 @@ std::shared_ptr<const ArmSide> CollisionChecker::Impl::findArmSide(const ArmKey&
   return nullptr;
 }
 
-void CollisionChecker::Impl::adopt(const ArmSide& arm) {
-  moving = arm.moving;
-  balls = arm.balls;
-  self_pairs = arm.self_pairs;
-  self_motion = arm.self_motion;
-  self_tables = arm.self_tables;
-  self_reach2 = arm.self_reach2;
-  reach = arm.reach;
-  frame_count = arm.frame_count;
-}
+void CollisionChecker::Impl::adopt(const ArmSide& arm) { static_cast<ArmSide&>(*this) = arm; }
 
 void CollisionChecker::Impl::storeArmSide(ArmKey key) const {
   if (!key.robot_address) return;  // no key was made (a held block out of range)
-  auto arm = std::make_shared<ArmSide>();
-  arm->moving = moving;
-  arm->balls = balls;
-  arm->self_pairs = self_pairs;
-  arm->self_motion = self_motion;
-  arm->self_tables = self_tables;
-  arm->self_reach2 = self_reach2;
-  arm->reach = reach;
-  arm->frame_count = frame_count;
+  auto arm = std::make_shared<const ArmSide>(static_cast<const ArmSide&>(*this));
   ArmSideStore& s = store();
   const std::lock_guard<std::mutex> lock(s.mutex);
   for (const auto& [k, kept] : s.kept)

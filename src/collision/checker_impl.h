@@ -172,13 +172,14 @@ struct SelfPairMotion {
 // (arm_side.cpp).
 struct ArmSide {
   std::vector<MovingShape> moving;
-  std::vector<MovingBall> balls;
-  std::vector<ShapePair> self_pairs;
-  std::vector<SelfPairMotion> self_motion;
-  std::vector<SelfPairTable> self_tables;
+  std::vector<MovingBall> balls;  // every moving shape's cover, by shape
+  std::vector<ShapePair> self_pairs;        // moving x moving
+  std::vector<SelfPairMotion> self_motion;  // indexed like self_pairs
+  std::vector<SelfPairTable> self_tables;   // indexed like self_pairs
+  // By self pair, the squared sum of the bounding radii (the second shape's padded): the broad phase's input.
   std::vector<double> self_reach2;
   std::array<double, kDof> reach{};
-  std::size_t frame_count = 0;
+  std::size_t frame_count = 0;  // forward kinematics need links 0 .. frame_count - 1: every shape's frame
 };
 
 // Everything an ArmSide depends on. The robot is held weakly: a robot freed and another made at its address
@@ -258,7 +259,8 @@ inline Geometry toGeometry(const Primitive& p, const Pose& pose) {
 
 using namespace checker_detail;
 
-struct CollisionChecker::Impl {
+// The arm side's members (moving, balls, self_pairs, ...) are its own, copied from the checker that built them.
+struct CollisionChecker::Impl : ArmSide {
   std::shared_ptr<const RobotModel> robot;
   SceneGeometry scene;
   WorldState world;
@@ -266,8 +268,6 @@ struct CollisionChecker::Impl {
   double padding = 0.0;       // world objects
   double self_padding = 0.0;  // self pairs
   std::vector<std::pair<ObjectId, double>> object_padding;
-  std::vector<MovingShape> moving;
-  std::vector<MovingBall> balls;  // every moving shape's cover, by shape
   std::vector<WorldShape> fixed_world;
   std::vector<Bounds> world_bounds;  // indexed like fixed_world
   std::vector<ShapePair> world_pairs;  // moving (not fixed) shape x world shape, grouped by moving shape
@@ -277,18 +277,11 @@ struct CollisionChecker::Impl {
   std::vector<std::size_t> block_start;
   Bounds world_union;  // around every world object: one test rules a shape out of all of them
   Bounds block_union;  // around every block (they stand together on the table): the same for the blocks
-  std::vector<ShapePair> self_pairs;   // moving x moving
-  std::vector<SelfPairMotion> self_motion;  // indexed like self_pairs
-  std::vector<SelfPairTable> self_tables;   // indexed like self_pairs
-  // The broad phase's inputs, dense: by moving shape; the shapes with world pairs; by self pair, the squared
-  // sum of the bounding radii (the second shape's padded).
+  // The broad phase's inputs, dense: by moving shape; the shapes with world pairs (and ArmSide::self_reach2).
   std::vector<ShapeCentre> centres;
   std::vector<WorldTest> world_tests;
-  std::vector<double> self_reach2;
   // Pairs of fixed shapes with the world never change: tested once here.
   std::vector<CollisionPair> static_collisions;
-  std::array<double, kDof> reach{};
-  std::size_t frame_count = 0;  // forward kinematics need links 0 .. frame_count - 1: every shape's frame
 
   bool allowed(const ObjectId& x, const ObjectId& y) const {
     for (const auto& c : world.allowed_contacts) {
