@@ -22,7 +22,7 @@ namespace {
 constexpr double kProbes[] = {0.75, 0.5, 0.875, 1.0, 0.25, 0.625, 0.375, 0.125};
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 // Conservative advancement with the sphere model: where a bound allows fewer than kSmallSkip states either side,
-// the kWindow states about it go to the spheres at once (intermediateStatesValid). Measured on the across-the-wall
+// the kWindow states about it go to the spheres at once (bisectInterval). Measured on the across-the-wall
 // query (bench_planning's BM_AcrossWallRRTConnectSpheres under callgrind, 200 plans): 2,499.5 M instructions
 // without; windows of 8 and 16 where no state is skipped 2,377.1 and 2,360.4 M; of 16 where at most one is (2)
 // 2,347.1 M, and at most two (3) 2,383.1 M; raking every interval of at most 16 states without a bound 2,416.3 M.
@@ -169,9 +169,11 @@ bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::
   }
   if (lo <= n - 1) pending[count++] = Interval{lo, n - 1};
   if (spheres_ && n <= kMaxCoveredStates) return coverStretches(s1, s2, n, a, motion, pending.data(), count);
-  for (std::size_t k = 0; k < count; ++k)
-    if (!bisectInterval(s1, s2, n, a, motion, pending[k])) return false;
-  return true;
+  ob::State* probe = si_->allocState();
+  bool valid = true;
+  for (std::size_t k = 0; valid && k < count; ++k) valid = bisectInterval(s1, s2, n, a, motion, pending[k], probe);
+  si_->freeState(probe);
+  return valid;
 }
 
 bool ArmMotionValidator::coverStretches(const ob::State* s1, const ob::State* s2, unsigned int n,
@@ -216,7 +218,7 @@ bool ArmMotionValidator::coverStretches(const ob::State* s1, const ob::State* s2
         for (const Interval h : {Interval{v.lo, at[l] - 1}, Interval{at[l] + 1, v.hi}}) {
           if (h.lo > h.hi) continue;
           if (h.hi - h.lo + 1 >= kGrownFrom) next[nexts++] = h;
-          else if (!(valid = bisectInterval(s1, s2, n, a, motion, h))) break;
+          else if (!(valid = bisectInterval(s1, s2, n, a, motion, h, probe))) break;
         }
       }
     }
@@ -231,14 +233,14 @@ bool ArmMotionValidator::coverStretches(const ob::State* s1, const ob::State* s2
 }
 
 bool ArmMotionValidator::bisectInterval(const ob::State* s1, const ob::State* s2, unsigned int n,
-                                        const JointVector& a, const JointVector& motion, Interval start) const {
+                                        const JointVector& a, const JointVector& motion, Interval start,
+                                        ob::State* probe) const {
   // Depth-first bisection. A bound at the middle state m of an interval holds on both sides of m (it depends on
   // |dq| only), so one query can clear the whole interval; `enough` tells the checker how much would, which lets
   // it skip the pairs that cannot matter. Each split adds at most one entry per level: 1 + log2(n) + 1 < 48.
   std::array<Interval, 48> stack;
   std::size_t top = 0;
   stack[top++] = start;
-  ob::State* probe = si_->allocState();
   std::array<JointVector, kWindow> window;
   std::uint64_t exact = 0, raked = 0;
   const auto exactCollides = [this](const JointVector& q) { return !checker_->isValid(q); };
@@ -282,7 +284,6 @@ bool ArmMotionValidator::bisectInterval(const ob::State* s1, const ob::State* s2
     if (m - v.lo > k) stack[top++] = Interval{v.lo, m - k - 1};
     if (v.hi - m > k) stack[top++] = Interval{m + k + 1, v.hi};
   }
-  si_->freeState(probe);
   raked_.fetch_add(raked, std::memory_order_relaxed);
   raked_exact_.fetch_add(exact, std::memory_order_relaxed);
   return valid;

@@ -100,8 +100,9 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
                       const JointVector& motion, Interval* pending, std::size_t count) const;
   // Whether every state of `start` is valid (a = s1's joints): conservative advancement, bisection order; with
   // the sphere model, the states about a bound that allows next to no skip are checked in one sphere search.
+  // `probe` is scratch.
   bool bisectInterval(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n, const JointVector& a,
-                      const JointVector& motion, Interval start) const;
+                      const JointVector& motion, Interval start, ompl::base::State* probe) const;
   // Motions of at most this many states are covered by stretches (coverStretches): a round then holds at most
   // kMaxStretches intervals (each of at least kGrownFrom states; 8 at first). kGrownFrom measured on the
   // across-the-wall query (bench_planning, spheres, 200 plans, callgrind), when motions of up to 256 states were
