@@ -10,6 +10,7 @@
 #include "options.h"
 #include "puma_blocks/common/cancellation.h"
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/common/process_heap.h"
 
 namespace {
 
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
     return puma_blocks::cli::kExitOk;
   }
   installInterruptHandler();
+  puma_blocks::reserveHugePageHeap(std::size_t{32} << 20);
   for (const Command& c : commands()) {
     if (name != c.name) continue;
     try {

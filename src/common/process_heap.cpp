@@ -1,0 +1,52 @@
+#include "puma_blocks/common/process_heap.h"
+
+#include <cstdint>
+#include <cstdlib>
+
+#if defined(__linux__) && defined(__GLIBC__)
+#include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
+namespace puma_blocks {
+
+HeapReservation reserveHugePageHeap(std::size_t bytes) {
+  HeapReservation r;
+#if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  // One huge page more than asked: the stretch below the first huge page is set aside (below).
+  const std::size_t pad = ((bytes + kHuge - 1) & ~(kHuge - 1)) + kHuge;
+  // glibc extends its heap by a request plus the top pad, and keeps the pad when memory is freed to the top.
+  // A request larger than the heap's free top makes it extend now, by the whole pad, in one mapping: the
+  // kernel cannot merge later extensions with a region madvised for huge pages, so one step is what counts.
+  // Requests up to the pad are served from the heap too (not each from a mapping of its own, faulted anew), and
+  // the heap is not trimmed: memory given back would come again as a region without huge pages.
+  const int size = static_cast<int>(pad);
+  if (mallopt(M_MMAP_THRESHOLD, size) != 1 || mallopt(M_TOP_PAD, size) != 1 || mallopt(M_TRIM_THRESHOLD, 2 * size) != 1)
+    return r;
+  const std::size_t top = mallinfo2().keepcost;
+  if (top >= pad) return r;
+  auto* const before = static_cast<char*>(sbrk(0));
+  void* const p = std::malloc(top + 64);
+  if (p == nullptr) return r;
+  std::free(p);  // back to the top, which glibc then trims to the pad: the heap's end is read after it
+  auto* const after = static_cast<char*>(sbrk(0));
+  if (before == reinterpret_cast<char*>(-1) || after <= before) return r;  // not from brk
+  const auto lo = (reinterpret_cast<std::uintptr_t>(before) + kHuge - 1) & ~(kHuge - 1);
+  const auto hi = reinterpret_cast<std::uintptr_t>(after) & ~(kHuge - 1);
+  if (hi <= lo || madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) != 0) return r;
+  r.advised = hi - lo;
+  // The free top starts below the first huge page, where it would be faulted in 4 KiB pages: a block that is
+  // never freed (and never touched) takes that stretch, so that what the run allocates comes from huge pages.
+  const std::uintptr_t free_top = reinterpret_cast<std::uintptr_t>(before) - top;  // the old top chunk's start
+  if (lo - free_top > 4 * sizeof(std::size_t)) r.skipped = lo - free_top - 4 * sizeof(std::size_t);
+  if (r.skipped > 0 && std::malloc(r.skipped) == nullptr) r.skipped = 0;
+  r.reserved = mallinfo2().keepcost;
+#else
+  (void)bytes;
+#endif
+  return r;
+}
+
+}  // namespace puma_blocks
