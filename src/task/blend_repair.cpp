@@ -28,11 +28,12 @@ const Trajectory::Blend* blendAt(const Trajectory& trajectory, double t, double 
 BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const KinematicLimits& limits,
                                 const TimingOptions& options,
                                 const std::function<std::vector<double>(const Trajectory&, const std::vector<int>&)>& check,
-                                int max_rounds) {
+                                int max_rounds, SpanTimings* prepared) {
   BlendRepair out;
   std::vector<int> changed(segments.size());
   for (std::size_t k = 0; k < segments.size(); ++k) changed[k] = static_cast<int>(k);
-  SpanTimings reuse;  // each round re-times only the runs whose corners it changed
+  SpanTimings own;
+  SpanTimings& reuse = prepared != nullptr ? *prepared : own;  // each round re-times only the runs it changed
   for (;;) {
     reuse.recycle(std::move(out.trajectory));  // the last round's samples: their memory is faulted in already
     out.trajectory = timeParameterize(segments, limits, options, reuse);

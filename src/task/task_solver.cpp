@@ -13,6 +13,7 @@
 #include "puma_blocks/common/parallel_for.h"
 #include "puma_blocks/model/forward_kinematics.h"
 #include "puma_blocks/task/arm_search.h"
+#include "puma_blocks/task/background_timing.h"
 #include "puma_blocks/task/grasp_candidates.h"
 #include "puma_blocks/task/blend_repair.h"
 #include "puma_blocks/task/blocks_problem.h"
@@ -138,6 +139,8 @@ class TaskRun {
   std::vector<PlannedMotion> motions_;   // in execution order, all moves
   std::vector<int> motion_move_;         // the move index of each entry of motions_
   TaskResult result_;
+  // Times the motions recorded while the next are planned (on a second thread, where there is one).
+  std::unique_ptr<BackgroundTiming> background_timing_;
 };
 
 JointVector TaskRun::startConfiguration() const {
@@ -222,6 +225,7 @@ void TaskRun::record(int move_index, std::vector<PlannedMotion> motions) {
       const std::string name = move_index < 0 ? kind : "move" + std::to_string(move_index + 1) + "-" + kind;
       result_.transfers.push_back(MotionQuery{name, m.waypoints.front(), m.waypoints.back(), m.checker->world()});
     }
+    if (background_timing_) background_timing_->add(m.segments);
     motions_.push_back(std::move(m));
     motion_move_.push_back(move_index);
   }
@@ -352,6 +356,8 @@ TaskResult TaskRun::run() {
   const Clock::time_point t0 = Clock::now();
   if (!scenario_.goal) throw InputError(scenario_.file, "goal", "is missing: solve needs a goal tower");
   JointVector q = startConfiguration();
+  if ((options_.threads == 0 ? defaultThreads() : options_.threads) > 1)
+    background_timing_ = std::make_unique<BackgroundTiming>(options_.limits, options_.timing);
 
   const Clock::time_point ts = Clock::now();
   task_ = abstractTask(scenario_, world_);
@@ -439,6 +445,8 @@ void TaskRun::timeAndCheck() {
   std::vector<bool> motion_valid(motions_.size(), false);
   // Each round's trajectory is checked where it is, not copied into the result first (half a megabyte a round on
   // seed-5); the last round's is moved there.
+  const std::unique_ptr<SpanTimings> prepared = background_timing_ ? background_timing_->finish() : nullptr;
+  background_timing_.reset();
   BlendRepair repaired = timeWithBlendRepair(
       segments, options_.limits, options_.timing, [&](const Trajectory& t, const std::vector<int>& changed) {
         assignTimes(t, ranges);
@@ -450,7 +458,8 @@ void TaskRun::timeAndCheck() {
         std::vector<double> times;
         for (const CheckFailure& f : failures) times.push_back(f.t);
         return times;
-      });
+      },
+      /*max_rounds=*/64, prepared.get());
   result_.trajectory = std::move(repaired.trajectory);
   result_.blends_reduced = repaired.reduced;
   if (!failures.empty()) reportCheckFailure(failures.front().motion, failures.front().t, failures.front().q);

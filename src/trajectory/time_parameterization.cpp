@@ -219,6 +219,43 @@ struct SpanTimings::Run {
 SpanTimings::SpanTimings() = default;
 SpanTimings::~SpanTimings() = default;
 
+void SpanTimings::timeRun(const std::vector<PathSegment>& segments, std::size_t first, std::size_t last,
+                          const TimingOptions& options, const JointVector& velocity, const JointVector& acceleration) {
+  const JointLimits limits{velocity, acceleration};
+  // Timed on a path of its own from t = 0, so that a run taken from here later is the same to the bit.
+  TimedPath own;
+  Trajectory timing;  // the run's segment times and blends
+  timing.segment_times.assign(last + 1, {});
+  appendLinearRun(own, segments, first, last, options.blend, options, limits, timing);
+  Run& run = runs_[first];
+  run = Run{};
+  run.kept = true;
+  for (std::size_t k = first; k <= last; ++k) {
+    run.lines.push_back(*segments[k].linear);
+    run.deviations.push_back(segments[k].blend_deviation);
+    run.rests.push_back(segments[k].rest_at_end);
+    run.times.push_back(timing.segment_times[k]);
+  }
+  run.pieces = own.pieces();
+  run.blends = std::move(timing.blends);
+}
+
+std::size_t SpanTimings::prepare(const std::vector<PathSegment>& segments, std::size_t from,
+                                 const KinematicLimits& limits, const TimingOptions& options) {
+  validateOptions(options);
+  limits.validate("KinematicLimits");
+  const JointVector velocity = limits.velocityLimits(), acceleration = limits.accelerationLimits();
+  if (runs_.size() < segments.size()) runs_.resize(segments.size());
+  while (from < segments.size()) {
+    const std::size_t last = runEnd(segments, from, options.blend);
+    // A run that reaches the end of what is known may go on in the segments still to come.
+    if (last + 1 == segments.size() && !segments[last].rest_at_end) break;
+    if (segments[from].linear) timeRun(segments, from, last, options, velocity, acceleration);
+    from = last + 1;
+  }
+  return from;
+}
+
 Trajectory timeParameterize(const std::vector<PathSegment>& segments, const KinematicLimits& limits,
                             const TimingOptions& options) {
   SpanTimings fresh;
@@ -260,22 +297,8 @@ Trajectory timeParameterize(const std::vector<PathSegment>& segments, const Kine
       if (run.kept && sameRun(segments, first, last, run.lines, run.deviations, run.rests)) {
         ++reuse.reused_;
       } else {
-        // Timed on a path of its own from t = 0, so that a run taken from here later is the same to the bit.
         ++reuse.timed_;
-        TimedPath own;
-        const std::size_t blends_before = timing.blends.size();
-        appendLinearRun(own, segments, first, last, options.blend, options, joint_limits, timing);
-        run = SpanTimings::Run{};
-        run.kept = true;
-        for (std::size_t k = first; k <= last; ++k) {
-          run.lines.push_back(*segments[k].linear);
-          run.deviations.push_back(segments[k].blend_deviation);
-          run.rests.push_back(segments[k].rest_at_end);
-          run.times.push_back(timing.segment_times[k]);
-        }
-        run.pieces = own.pieces();
-        run.blends.assign(timing.blends.begin() + static_cast<std::ptrdiff_t>(blends_before), timing.blends.end());
-        timing.blends.resize(blends_before);
+        reuse.timeRun(segments, first, last, options, joint_limits.velocity, joint_limits.acceleration);
       }
       for (const TimedPath::Piece& piece : run.pieces) path->append(piece.curve, piece.profile);
       for (std::size_t k = first; k <= last; ++k)

@@ -26,9 +26,11 @@ struct BlendRepair {
 /// corner's PathSegment::blend_deviation to a quarter of what it was (0, a stop, below 1e-3 rad) and times again,
 /// at most `max_rounds` times. A collision off every arc (the polyline itself) ends the loop: the caller reports
 /// it. `segments` is left with the deviations used last. Without blending it times and checks once.
+/// `prepared`, if given, holds runs of `segments` timed ahead (SpanTimings::prepare, BackgroundTiming) and is
+/// used for the rounds' reuse; the answer is the same with or without it.
 BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const KinematicLimits& limits,
                                 const TimingOptions& options,
                                 const std::function<std::vector<double>(const Trajectory&, const std::vector<int>&)>& check,
-                                int max_rounds = 64);
+                                int max_rounds = 64, SpanTimings* prepared = nullptr);
 
 }  // namespace puma_blocks

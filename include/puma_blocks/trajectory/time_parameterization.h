@@ -70,8 +70,19 @@ class SpanTimings {
   /// Hands back a trajectory the caller is done with: the next call samples into its memory.
   void recycle(Trajectory&& old) { storage_ = std::move(old.points); }
 
+  /// \brief Times ahead, for a later timeParameterize() of segments that begin with these, the runs that start at
+  /// segment `from` or after and end within them: those ending at a rest or before a segment that is not
+  /// linear (a run that reaches the last segment without a rest may go on in segments still to come). A task can
+  /// so time its motions while it plans the next ones. Returns where the first run not yet timed starts: the
+  /// `from` of the next call. The runs are those timeParameterize() would make, to the bit.
+  /// \throws InputError as timeParameterize() does, for the segments it times.
+  std::size_t prepare(const std::vector<PathSegment>& segments, std::size_t from, const KinematicLimits& limits,
+                      const TimingOptions& options);
+
  private:
   struct Run;
+  void timeRun(const std::vector<PathSegment>& segments, std::size_t first, std::size_t last,
+               const TimingOptions& options, const JointVector& velocity, const JointVector& acceleration);
   std::vector<Run> runs_;  // by the index of the run's first segment; empty where none is kept
   int reused_ = 0, timed_ = 0;
   std::vector<TrajectoryPoint> storage_;

@@ -1,0 +1,50 @@
+#include "puma_blocks/task/background_timing.h"
+
+#include <utility>
+
+namespace puma_blocks {
+
+BackgroundTiming::BackgroundTiming(const KinematicLimits& limits, const TimingOptions& options)
+    : limits_(limits), options_(options), timings_(std::make_unique<SpanTimings>()), thread_([this] { work(); }) {}
+
+BackgroundTiming::~BackgroundTiming() { finish(); }
+
+void BackgroundTiming::add(const std::vector<PathSegment>& segments) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    incoming_.insert(incoming_.end(), segments.begin(), segments.end());
+  }
+  wake_.notify_one();
+}
+
+std::unique_ptr<SpanTimings> BackgroundTiming::finish() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_one();
+  if (thread_.joinable()) thread_.join();
+  return std::move(timings_);
+}
+
+void BackgroundTiming::work() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return stop_ || !incoming_.empty(); });
+    if (incoming_.empty()) return;  // stopped, and everything added is timed
+    for (PathSegment& s : incoming_) segments_.push_back(std::move(s));
+    incoming_.clear();
+    lock.unlock();
+    try {
+      from_ = timings_->prepare(segments_, from_, limits_, options_);
+    } catch (...) {
+      // Segments that do not time (they do not meet, say) are the caller's to report: its own timing meets
+      // them and throws. The runs timed before them stay good.
+      lock.lock();
+      return;
+    }
+    lock.lock();
+  }
+}
+
+}  // namespace puma_blocks
