@@ -114,5 +114,46 @@ TEST(TrajectoryRecheck, AgreesWithAStateByStateCheckOfTheContinuousTrajectory) {
   }
 }
 
+
+// Where a bound fails over one chord, the states it proved free (the first fraction of the chord) are not checked;
+// the state reported is still the first colliding one of the chord's whole grid.
+TEST(TrajectoryRecheck, ReportsTheFirstCollidingStateOfTheChordsWholeGrid) {
+  const CollisionChecker c = test::seedSceneChecker(0.0025, false);
+  const RecheckOptions o = options();
+  std::mt19937_64 rng(11);
+  int found = 0;
+  for (int tries = 0; found < 15 && tries < 400; ++tries) {
+    const JointVector a = test::randomConfiguration(*puma(), rng);
+    JointVector b = a;
+    std::normal_distribution<double> n(0.0, 1.2);
+    for (std::size_t j = 0; j < kDof; ++j)
+      b[j] = std::clamp(a[j] + n(rng), puma()->joints()[j].lower, puma()->joints()[j].upper);
+    if (!c.isValid(a) || !c.isValid(b)) continue;
+    const Trajectory t = timedLine(a, b);
+    const RecheckResult r = recheckTrajectory(c, t, 0.0, t.duration(), o);
+    if (r.valid) continue;
+    ++found;
+    // The chord holding the reported time, and its grid (as the re-check makes it).
+    std::size_t i = 1;
+    while (i + 1 < t.points.size() && t.points[i].t < r.t) ++i;
+    const JointVector &p = t.points[i - 1].q, &q = t.points[i].q;
+    double sweep = 0.0;
+    for (std::size_t j = 0; j < kDof; ++j) sweep += std::abs(q[j] - p[j]) * c.jointReach()[j];
+    const int steps = std::max(1, static_cast<int>(std::ceil(sweep / o.check_step)));
+    const int k = static_cast<int>(std::lround((r.t - t.points[i - 1].t) / (t.points[i].t - t.points[i - 1].t) * steps));
+    ASSERT_GE(k, 1);
+    ASSERT_LE(k, steps);
+    JointVector grid_k{};
+    for (std::size_t j = 0; j < kDof; ++j) grid_k[j] = p[j] + (q[j] - p[j]) * k / steps;
+    for (std::size_t j = 0; j < kDof; ++j) EXPECT_NEAR(grid_k[j], r.q[j], 1e-12) << "joint " << j + 1;
+    for (int before = 1; before < k; ++before) {
+      JointVector x{};
+      for (std::size_t j = 0; j < kDof; ++j) x[j] = p[j] + (q[j] - p[j]) * before / steps;
+      EXPECT_TRUE(c.isValid(x)) << "grid state " << before << " of " << steps << " collides before the reported " << k;
+    }
+  }
+  EXPECT_GE(found, 10);
+}
+
 }  // namespace
 }  // namespace puma_blocks

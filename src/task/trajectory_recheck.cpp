@@ -9,13 +9,15 @@ namespace puma_blocks {
 
 namespace {
 
-// Checks the chord a -> b state by state at `check_step` (b included, a not); false at the first collision.
+// Checks the chord a -> b state by state at `check_step` (b included, a not), but for the states at fractions up
+// to `covered`, which a bound has proven free; false at the first collision.
 bool chordValid(const CollisionChecker& checker, const JointVector& a, const JointVector& b, double check_step,
-                RecheckResult& result, double& fraction) {
+                double covered, RecheckResult& result, double& fraction) {
   double sweep = 0.0;
   for (std::size_t j = 0; j < kDof; ++j) sweep += std::abs(b[j] - a[j]) * checker.jointReach()[j];
   const int n = std::max(1, static_cast<int>(std::ceil(sweep / check_step)));
   for (int k = 1; k <= n; ++k) {
+    if (static_cast<double>(k) / n <= covered) continue;
     JointVector x{};
     for (std::size_t j = 0; j < kDof; ++j) x[j] = a[j] + (b[j] - a[j]) * k / n;
     ++result.exact_checks;
@@ -96,8 +98,12 @@ RecheckResult recheckTrajectory(const CollisionChecker& checker, const Trajector
       w = 1;
       continue;
     }
+    // The bound's box scaled by f holds the chord's states up to the fraction f of it (the box is the chord's
+    // own, widened): those are free, and not checked again. The others are the full grid's, so the first
+    // collision found is the same.
+    const double covered = f;
     double fraction = 0.0;
-    if (!chordValid(checker, anchor, first[a + 1].q, options.check_step, result, fraction)) {
+    if (!chordValid(checker, anchor, first[a + 1].q, options.check_step, covered, result, fraction)) {
       result.valid = false;
       result.t = first[a].t + (first[a + 1].t - first[a].t) * fraction;
       return result;
