@@ -432,6 +432,45 @@ TEST(SphereChecker, FindCollisionStopsAtTheFirstCollidingBatchAndFlagsOnlyCollis
   }
 }
 
+// certainBatch: every state's certain contacts, the same on both kernels and in any batch as a search of that state
+// alone finds them, and each one a collision for FCL.
+TEST(SphereChecker, CertainBatchAnswersAsOneStateSearchesAndOnlyWhereFclCollides) {
+  std::vector<SphereChecker::Kernel> kernels{SphereChecker::Kernel::Scalar};
+  if (SphereChecker::avx2Supported()) kernels.push_back(SphereChecker::Kernel::Avx2);
+  for (std::size_t k = 0; k < cases().size(); ++k) {
+    const Case& c = cases()[k];
+    const CollisionChecker exact = checkerFor(c);
+    std::vector<JointVector> qs = randomStates(6'001, 301 + k);
+    qs[3][1] = std::numeric_limits<double>::quiet_NaN();
+    qs[4][5] = 1e6;
+    std::vector<std::unique_ptr<bool[]>> answers;
+    for (const SphereChecker::Kernel kernel : kernels) {
+      const SphereChecker spheres(exact, kernel);
+      std::unique_ptr<bool[]> certain(new bool[qs.size()]);
+      spheres.certainBatch(qs.data(), qs.size(), certain.get());
+      std::size_t differ = 0, wrong = 0, found = 0;
+      for (std::size_t i = 0; i < qs.size(); ++i) {
+        bool flagged = false, alone = false;
+        if (spheres.findCollision(&qs[i], 1, &flagged, &alone) != 0) alone = false;
+        differ += certain[i] != alone;
+        found += certain[i];
+        if (certain[i] && exact.isValid(qs[i])) ++wrong;
+      }
+      EXPECT_EQ(differ, 0u) << describe(c);
+      EXPECT_EQ(wrong, 0u) << describe(c);
+      EXPECT_GT(found, qs.size() / 50) << describe(c);
+      EXPECT_FALSE(certain[3] || certain[4]);
+      // A batch that starts anywhere gives the same answers.
+      bool part[13];
+      spheres.certainBatch(qs.data() + 5, 13, part);
+      for (std::size_t i = 0; i < 13; ++i) EXPECT_EQ(part[i], certain[5 + i]) << describe(c);
+      answers.push_back(std::move(certain));
+    }
+    for (std::size_t i = 0; answers.size() == 2 && i < qs.size(); ++i)
+      ASSERT_EQ(answers[0][i], answers[1][i]) << describe(c) << " state " << i;
+  }
+}
+
 TEST(SphereChecker, FixedLinksInCollisionMakeEverythingColliding) {
   Case c{"seed-5-two-stacks", false, 0.0};
   Scenario s = loadScenario(dataPath("scenarios/seed-5-two-stacks.yaml"));
@@ -446,6 +485,10 @@ TEST(SphereChecker, FixedLinksInCollisionMakeEverythingColliding) {
   const SphereChecker spheres(exact);
   EXPECT_FALSE(exact.isValid(test::degrees(0, 90, -90, 0, 0, 0)));
   EXPECT_FALSE(spheres.isValid(test::degrees(0, 90, -90, 0, 0, 0)));
+  bool certain = false;
+  const JointVector upright = test::degrees(0, 90, -90, 0, 0, 0);
+  spheres.certainBatch(&upright, 1, &certain);
+  EXPECT_TRUE(certain);
 }
 
 }  // namespace

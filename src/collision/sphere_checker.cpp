@@ -261,6 +261,7 @@ struct Ops {
 using BatchKernel = void (*)(const SphereModel&, const JointVector*, std::size_t, bool*);
 using GrownKernel = void (*)(const SphereModel&, const JointVector*, std::size_t, const Growth&, bool*);
 using FindKernel = std::size_t (*)(const SphereModel&, const JointVector*, std::size_t, bool*, bool*);
+using CertainKernel = void (*)(const SphereModel&, const JointVector*, std::size_t, bool*);
 
 void storeMatrix(const Eigen::Matrix3d& r, float* out) {
   for (int i = 0; i < 3; ++i)
@@ -280,6 +281,7 @@ struct SphereChecker::Impl {
   Kernel kernel = Kernel::Scalar;
   BatchKernel run = nullptr;
   FindKernel find = nullptr;
+  CertainKernel certain = nullptr;
   GrownKernel grown = nullptr;
 };
 
@@ -447,6 +449,7 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
   impl_->kernel = kernel;
   impl_->run = kernel == Kernel::Avx2 ? &avx2::validBatch : &scalar::validBatch;
   impl_->find = kernel == Kernel::Avx2 ? &avx2::findCollision : &scalar::findCollision;
+  impl_->certain = kernel == Kernel::Avx2 ? &avx2::certainBatch : &scalar::certainBatch;
   impl_->grown = kernel == Kernel::Avx2 ? &avx2::grownBatch : &scalar::grownBatch;
 }
 
@@ -529,6 +532,19 @@ std::size_t SphereChecker::findCollision(const JointVector* qs, std::size_t coun
     return b;
   }
   return impl_->find(impl_->model, qs, count, colliding, certain);
+}
+
+void SphereChecker::certainBatch(const JointVector* qs, std::size_t count, bool* certain) const {
+  if (impl_->static_collision) {
+    std::fill(certain, certain + count, true);  // the CollisionChecker calls every configuration colliding
+    return;
+  }
+  // An inflated model's contacts are not the checker's: none is certain.
+  if (impl_->model.inflation > 0.0f) {
+    std::fill(certain, certain + count, false);
+    return;
+  }
+  impl_->certain(impl_->model, qs, count, certain);
 }
 
 SphereChecker::Kernel SphereChecker::kernel() const { return impl_->kernel; }

@@ -188,7 +188,8 @@ KERNEL_INLINE M innerDeep(const F* c, const F* rot, const SphereShape& s, const 
 // of its angle is (SphereChecker::coverBatch).
 template <bool kStopAtAny = false, bool kCertain = false, bool kGrown = false>
 inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullptr, const Growth* grow = nullptr) {
-  static_assert(kStopAtAny || !kCertain, "certain lanes are a search's");
+  // kCertain without kStopAtAny: every lane's certain contacts with the world (certainBatch); the lanes hit are
+  // then those of the world only.
   static_assert(!(kGrown && kCertain), "a grown model's contacts are not certain");
   // Forward kinematics of the frames the shapes hang from, W configurations at once.
   F sq[kDof], cq[kDof];
@@ -308,7 +309,8 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
   }
   if (kCertain) {
     *certain = sure;
-    if (Ops::any(hit)) return hit;  // self contacts are never certain: the lanes hit are the answer
+    // Self contacts are never certain: the lanes hit are a search's answer, and nothing is left to a batch's.
+    if (!kStopAtAny || Ops::any(hit)) return hit;
   }
   // The self pairs: one shape's spheres, moved into the other's frame, against it; where they touch, the other
   // shape's spheres against the first. Each test holds every real contact, so both must report one.
@@ -420,6 +422,19 @@ inline std::size_t findCollision(const SphereModel& m, const JointVector* qs, st
     return begin;
   }
   return count;
+}
+
+// SphereChecker::certainBatch: certain[i] where a contact of qs[i] with the world is certain, for every lane.
+inline void certainBatch(const SphereModel& m, const JointVector* qs, std::size_t count, bool* certain) {
+  for (std::size_t begin = 0; begin < count; begin += W) {
+    const std::size_t n = std::min(W, count - begin);
+    double q[kDof][W];
+    bool ok[W];
+    loadBatch(qs + begin, n, q, ok);  // an unusable lane is computed at zeros and answered false
+    M deep = Ops::none();
+    collides<false, true>(m, q, &deep);
+    for (std::size_t l = 0; l < n; ++l) certain[begin + l] = ok[l] && Ops::lane(deep, l);
+  }
 }
 
 // SphereChecker::coverBatch: free[i] where qs[i] is free with the model grown as `grow` says.

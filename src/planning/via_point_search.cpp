@@ -23,6 +23,35 @@ struct Candidate {
   std::array<JointVector, 2> vias{};
   std::size_t count = 0;  // one or two
 };
+// Candidates whose deep states are looked at in one sphere batch: the AVX2 kernel's lanes (callgrind of seed-5,
+// instructions: 325.0 M with 8, 325.1 M with 16, 325.2 M with 32; 331.9 M without; three states a candidate, 328.3 M).
+constexpr std::size_t kAhead = 8;
+
+// The state of a candidate most likely deep in the obstacle it meets: its via point, or with two the middle of
+// the motion between them, as ArmMotionValidator::screenPolyline places it (the state i / n of that motion).
+JointVector deepProbe(const ArmMotionValidator& screen, const Candidate& c) {
+  if (c.count < 2) return c.vias[0];
+  const JointVector& x = c.vias[0];
+  const JointVector& y = c.vias[1];
+  const unsigned int n = screen.stepCount(x, y);
+  const auto i = static_cast<unsigned int>(std::lround(0.5 * n));
+  if (i == 0 || i >= n) return x;
+  const double t = static_cast<double>(i) / n;
+  JointVector q{};
+  for (std::size_t j = 0; j < kDof; ++j) q[j] = x[j] + (y[j] - x[j]) * t;
+  return q;
+}
+
+// certain[k]: candidates[first + k] has a certain collision at its deep probe (k < kAhead).
+void certainAhead(const ArmMotionValidator& screen, const std::vector<Candidate>& candidates, std::size_t first,
+                  std::array<bool, kAhead>& certain) {
+  std::array<JointVector, kAhead> probes{};
+  const std::size_t n = std::min(kAhead, candidates.size() - first);
+  for (std::size_t k = 0; k < n; ++k) probes[k] = deepProbe(screen, candidates[first + k]);
+  certain.fill(false);
+  screen.spheres()->certainBatch(probes.data(), n, certain.data());
+}
+
 }  // namespace
 
 std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation& si, const JointVector& from,
@@ -74,11 +103,19 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
     }
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const Candidate& x, const Candidate& y) { return x.length < y.length; });
-    for (const Candidate& c : candidates) {
+    const bool screened = options.screen != nullptr && options.screen->spheres() != nullptr;
+    std::array<bool, kAhead> certain{};
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const Candidate& c = candidates[i];
       if (std::chrono::steady_clock::now() > deadline) break;
+      // Most candidates pass through an obstacle, and most of those with one state of them deep in it: one
+      // sphere batch over one such state of each of the next kAhead candidates rejects them without a screen of
+      // their own. That state is one the screen and the motion checks would find colliding too, so the same
+      // candidate is kept.
+      if (screened && i % kAhead == 0) certainAhead(*options.screen, candidates, i, certain);
+      if (screened && certain[i % kAhead]) continue;
       // Most candidates collide: one sphere batch over their via points and motions (FCL asked only about what it
       // flags) rejects them sooner than the via points' and motions' own checks.
-      const bool screened = options.screen != nullptr && options.screen->spheres() != nullptr;
       if (screened) {
         std::array<JointVector, 4> polyline{from};
         std::size_t count = 1;

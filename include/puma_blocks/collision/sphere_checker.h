@@ -72,6 +72,11 @@ class SphereChecker {
   /// (or the held block) reaches kCertainDepth into a world object grown by its padding; so a caller needs no
   /// exact check to reject those. Allocation-free.
   std::size_t findCollision(const JointVector* qs, std::size_t count, bool* colliding, bool* certain = nullptr) const;
+  /// certain[i] (i < count): as findCollision's `certain` (a sphere inside one of the arm's shapes or the held block
+  /// reaches kCertainDepth into a world object), but for every configuration: a screen of many candidates rejects
+  /// those with a certain contact at one state without an exact check. False for a configuration that is not
+  /// finite or too large. Computed in batches of lanes(); allocation-free.
+  void certainBatch(const JointVector* qs, std::size_t count, bool* certain) const;
   /// This checker with every object's padding grown by `delta` metres and the self padding by 2 delta (the
   /// joint-angle tables left out): where it calls a configuration free, every configuration at which no point
   /// of the arm or the held block lies more than `delta` from where it is here is free.
