@@ -92,7 +92,12 @@ list(GET OMPL_LIBRARIES 0 PUMA_OMPL_LIBRARY)
 target_link_libraries(puma-blocks PRIVATE
   "-Wl,--push-state,--no-as-needed,$<TARGET_LINKER_FILE:fcl>,${PUMA_OMPL_LIBRARY},--pop-state"
   puma_blocks_core Boost::program_options nlohmann_json::nlohmann_json)
-set_target_properties(puma-blocks PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# One RUNPATH for the build tree and the install, relative to the program: with a build tree's own RUNPATH CMake
+# pads it with a ':' for the install to edit in place, an empty entry, which the dynamic loader reads as the
+# current directory, so `build/puma-blocks` looked for libc.so.6, libfcl and the rest in whatever directory it was
+# run from (94 failed opens at each start, and a way to load a stranger's library).
+set_target_properties(puma-blocks PROPERTIES BUILD_WITH_INSTALL_RPATH ON
+  INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # Install: library + headers + CMake package (PumaBlocks::core), the CLI, and the data files.
 install(TARGETS puma_blocks_core EXPORT PumaBlocksTargets
