@@ -13,6 +13,7 @@
 namespace puma_blocks {
 namespace {
 
+using test::expectSameTiming;
 using test::pumaLimits;
 
 // Three motions as a task hands them over: a blended run to a rest, a run split over two motions, a function
@@ -42,26 +43,6 @@ TimingOptions blended() {
   return options;
 }
 
-void expectSame(const Trajectory& got, const Trajectory& fresh) {
-  ASSERT_EQ(got.points.size(), fresh.points.size());
-  for (std::size_t k = 0; k < got.points.size(); ++k) {
-    ASSERT_EQ(got.points[k].t, fresh.points[k].t) << k;
-    ASSERT_EQ(got.points[k].q, fresh.points[k].q) << k;
-    ASSERT_EQ(got.points[k].qd, fresh.points[k].qd) << k;
-    ASSERT_EQ(got.points[k].qdd, fresh.points[k].qdd) << k;
-  }
-  ASSERT_EQ(got.segment_times.size(), fresh.segment_times.size());
-  for (std::size_t k = 0; k < got.segment_times.size(); ++k) {
-    EXPECT_EQ(got.segment_times[k].t0, fresh.segment_times[k].t0) << k;
-    EXPECT_EQ(got.segment_times[k].t1, fresh.segment_times[k].t1) << k;
-  }
-  ASSERT_EQ(got.blends.size(), fresh.blends.size());
-  for (std::size_t k = 0; k < got.blends.size(); ++k) {
-    EXPECT_EQ(got.blends[k].segment, fresh.blends[k].segment);
-    EXPECT_EQ(got.blends[k].t0, fresh.blends[k].t0);
-  }
-}
-
 TEST(TimeParameterize, RunsPreparedMotionByMotionGiveTheFreshTimingToTheBit) {
   const KinematicLimits limits = pumaLimits();
   const TimingOptions options = blended();
@@ -83,7 +64,7 @@ TEST(TimeParameterize, RunsPreparedMotionByMotionGiveTheFreshTimingToTheBit) {
   const Trajectory got = timeParameterize(all, limits, options, ahead);
   EXPECT_EQ(ahead.timed(), 0);  // both polyline runs were ready
   EXPECT_EQ(ahead.reused(), 2);
-  expectSame(got, timeParameterize(all, limits, options));
+  expectSameTiming(got, timeParameterize(all, limits, options));
 }
 
 TEST(TimeParameterize, RunsPreparedForOtherSegmentsAreTimedAgain) {
@@ -97,7 +78,7 @@ TEST(TimeParameterize, RunsPreparedForOtherSegmentsAreTimedAgain) {
   const Trajectory got = timeParameterize(all, limits, options, ahead);
   EXPECT_EQ(ahead.timed(), 1);
   EXPECT_EQ(ahead.reused(), 1);
-  expectSame(got, timeParameterize(all, limits, options));
+  expectSameTiming(got, timeParameterize(all, limits, options));
 }
 
 TEST(Concurrency, BackgroundTimingTimesEveryCompleteRunAsTimeParameterizeWould) {
@@ -115,7 +96,7 @@ TEST(Concurrency, BackgroundTimingTimesEveryCompleteRunAsTimeParameterizeWould) 
     EXPECT_EQ(background.finish(), nullptr);
     const Trajectory got = timeParameterize(all, limits, options, *ahead);
     EXPECT_EQ(ahead->timed(), 0);
-    expectSame(got, timeParameterize(all, limits, options));
+    expectSameTiming(got, timeParameterize(all, limits, options));
   }
 }
 

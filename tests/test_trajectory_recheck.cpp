@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "puma_blocks/task/trajectory_recheck.h"
@@ -46,6 +47,17 @@ double firstCollisionByBruteForce(const CollisionChecker& c, const Trajectory& t
     }
   }
   return -1.0;
+}
+
+// The ends of a random motion: a random configuration and one a normal step (1.2 rad a joint) from it, within
+// the limits.
+std::pair<JointVector, JointVector> randomMotion(std::mt19937_64& rng) {
+  const JointVector a = test::randomConfiguration(*puma(), rng);
+  JointVector b = a;
+  std::normal_distribution<double> n(0.0, 1.2);
+  for (std::size_t j = 0; j < kDof; ++j)
+    b[j] = std::clamp(a[j] + n(rng), puma()->joints()[j].lower, puma()->joints()[j].upper);
+  return {a, b};
 }
 
 TEST(TrajectoryRecheck, FindsTheWallOnAStraightJointMotionThroughIt) {
@@ -88,11 +100,7 @@ TEST(TrajectoryRecheck, AgreesWithAStateByStateCheckOfTheContinuousTrajectory) {
     std::mt19937_64 rng(47);
     int tested = 0, colliding = 0, agreeing = 0;
     while (tested < 40) {
-      const JointVector a = test::randomConfiguration(*puma(), rng);
-      JointVector b = a;
-      std::normal_distribution<double> n(0.0, 1.2);
-      for (std::size_t j = 0; j < kDof; ++j)
-        b[j] = std::clamp(a[j] + n(rng), puma()->joints()[j].lower, puma()->joints()[j].upper);
+      const auto [a, b] = randomMotion(rng);
       if (!c.isValid(a) || !c.isValid(b)) continue;
       ++tested;
       const Trajectory t = timedLine(a, b);
@@ -123,11 +131,7 @@ TEST(TrajectoryRecheck, ReportsTheFirstCollidingStateOfTheChordsWholeGrid) {
   std::mt19937_64 rng(11);
   int found = 0;
   for (int tries = 0; found < 15 && tries < 400; ++tries) {
-    const JointVector a = test::randomConfiguration(*puma(), rng);
-    JointVector b = a;
-    std::normal_distribution<double> n(0.0, 1.2);
-    for (std::size_t j = 0; j < kDof; ++j)
-      b[j] = std::clamp(a[j] + n(rng), puma()->joints()[j].lower, puma()->joints()[j].upper);
+    const auto [a, b] = randomMotion(rng);
     if (!c.isValid(a) || !c.isValid(b)) continue;
     const Trajectory t = timedLine(a, b);
     const RecheckResult r = recheckTrajectory(c, t, 0.0, t.duration(), o);

@@ -12,13 +12,14 @@
 #include "puma_blocks/common/input_error.h"
 #include "puma_blocks/trajectory/limit_check.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
+#include "trajectory_test_support.h"
 
 namespace puma_blocks {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-KinematicLimits pumaLimits() { return loadKinematicLimits(defaultLimitsPath()); }
+using test::pumaLimits;
 
 // Time-optimal rest-to-rest time of one joint moving `distance` alone under (v, a).
 double singleJointTime(double distance, double v, double a) {
@@ -305,29 +306,9 @@ TEST(TimeParameterize, ReusedRunsGiveTheFreshTimingToTheBit) {
   TimingOptions options;
   options.blend = true;
   options.max_deviation = 0.2;
-  const auto expectSame = [](const Trajectory& got, const Trajectory& fresh) {
-    ASSERT_EQ(got.points.size(), fresh.points.size());
-    for (std::size_t k = 0; k < got.points.size(); ++k) {
-      ASSERT_EQ(got.points[k].t, fresh.points[k].t) << k;
-      ASSERT_EQ(got.points[k].q, fresh.points[k].q) << k;
-      ASSERT_EQ(got.points[k].qd, fresh.points[k].qd) << k;
-      ASSERT_EQ(got.points[k].qdd, fresh.points[k].qdd) << k;
-    }
-    ASSERT_EQ(got.segment_times.size(), fresh.segment_times.size());
-    for (std::size_t k = 0; k < got.segment_times.size(); ++k) {
-      EXPECT_EQ(got.segment_times[k].t0, fresh.segment_times[k].t0) << k;
-      EXPECT_EQ(got.segment_times[k].t1, fresh.segment_times[k].t1) << k;
-    }
-    ASSERT_EQ(got.blends.size(), fresh.blends.size());
-    for (std::size_t k = 0; k < got.blends.size(); ++k) {
-      EXPECT_EQ(got.blends[k].segment, fresh.blends[k].segment);
-      EXPECT_EQ(got.blends[k].t0, fresh.blends[k].t0);
-      EXPECT_EQ(got.blends[k].t1, fresh.blends[k].t1);
-    }
-  };
   SpanTimings reuse;
   const Trajectory first = timeParameterize(segments, limits, options, reuse);
-  expectSame(first, timeParameterize(segments, limits, options));
+  test::expectSameTiming(first, timeParameterize(segments, limits, options));
   EXPECT_EQ(reuse.timed(), 2);  // the two polyline runs; the function segment is timed every time
   EXPECT_EQ(reuse.reused(), 0);
   // The last run's second corner rounded less: that run timed again, the first taken as it was.
@@ -335,12 +316,12 @@ TEST(TimeParameterize, ReusedRunsGiveTheFreshTimingToTheBit) {
   const Trajectory repaired = timeParameterize(segments, limits, options, reuse);
   EXPECT_EQ(reuse.timed(), 1);
   EXPECT_EQ(reuse.reused(), 1);
-  expectSame(repaired, timeParameterize(segments, limits, options));
+  test::expectSameTiming(repaired, timeParameterize(segments, limits, options));
   EXPECT_GT(repaired.duration(), first.duration());  // a smaller arc is passed slower
   // Moved end points are a different run, whatever its deviations.
   segments[0].linear->to[0] += 0.1;
   segments[1].linear->from[0] += 0.1;
-  expectSame(timeParameterize(segments, limits, options, reuse), timeParameterize(segments, limits, options));
+  test::expectSameTiming(timeParameterize(segments, limits, options, reuse), timeParameterize(segments, limits, options));
   EXPECT_EQ(reuse.timed(), 1);
   EXPECT_EQ(reuse.reused(), 1);
 }

@@ -5,8 +5,11 @@
 #include <cmath>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "puma_blocks/common/types.h"
 #include "puma_blocks/trajectory/kinematic_limits.h"
+#include "puma_blocks/trajectory/trajectory.h"
 
 namespace puma_blocks::test {
 
@@ -41,6 +44,28 @@ inline double distanceToPolyline(const JointVector& q, const std::vector<JointVe
   for (std::size_t j = 0; j + 1 < polyline.size(); ++j)
     best = std::min(best, distanceToSegment(q, polyline[j], polyline[j + 1]));
   return best;
+}
+
+/// Two timings the same to the bit: every point, segment time and blend.
+inline void expectSameTiming(const Trajectory& got, const Trajectory& fresh) {
+  ASSERT_EQ(got.points.size(), fresh.points.size());
+  for (std::size_t k = 0; k < got.points.size(); ++k) {
+    ASSERT_EQ(got.points[k].t, fresh.points[k].t) << k;
+    ASSERT_EQ(got.points[k].q, fresh.points[k].q) << k;
+    ASSERT_EQ(got.points[k].qd, fresh.points[k].qd) << k;
+    ASSERT_EQ(got.points[k].qdd, fresh.points[k].qdd) << k;
+  }
+  ASSERT_EQ(got.segment_times.size(), fresh.segment_times.size());
+  for (std::size_t k = 0; k < got.segment_times.size(); ++k) {
+    EXPECT_EQ(got.segment_times[k].t0, fresh.segment_times[k].t0) << k;
+    EXPECT_EQ(got.segment_times[k].t1, fresh.segment_times[k].t1) << k;
+  }
+  ASSERT_EQ(got.blends.size(), fresh.blends.size());
+  for (std::size_t k = 0; k < got.blends.size(); ++k) {
+    EXPECT_EQ(got.blends[k].segment, fresh.blends[k].segment);
+    EXPECT_EQ(got.blends[k].t0, fresh.blends[k].t0);
+    EXPECT_EQ(got.blends[k].t1, fresh.blends[k].t1);
+  }
 }
 
 }  // namespace puma_blocks::test
