@@ -24,6 +24,12 @@ constexpr bool kGlibcAllocator = true;
 constexpr bool kGlibcAllocator = false;
 #endif
 
+TEST(ProcessHeap, RefusesAReserveAboveItsLimit) {
+  const HeapReservation r = reserveHugePageHeap(std::size_t{1} << 40);
+  EXPECT_EQ(r.reserved, 0u);
+  EXPECT_EQ(r.advised, 0u);
+}
+
 TEST(ProcessHeap, ReservesTheHeapInOneStepAndServesLaterAllocationsFromIt) {
   constexpr std::size_t kBytes = std::size_t{24} << 20;
   const HeapReservation r = reserveHugePageHeap(kBytes);

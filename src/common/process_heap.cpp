@@ -16,6 +16,7 @@ HeapReservation reserveHugePageHeap(std::size_t bytes) {
 #if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
   // One huge page more than asked: the stretch below the first huge page is set aside (below).
+  if (bytes > (std::size_t{1} << 28)) return r;  // mallopt takes an int, and twice the pad below
   const std::size_t pad = ((bytes + kHuge - 1) & ~(kHuge - 1)) + kHuge;
   // glibc extends its heap by a request plus the top pad, and keeps the pad when memory is freed to the top.
   // A request larger than the heap's free top makes it extend now, by the whole pad, in one mapping: the

@@ -14,8 +14,9 @@ struct HeapReservation {
 
 /// \brief Grows the heap by `bytes` (rounded up to 2 MiB) at once and asks the kernel to back it with transparent
 /// huge pages (madvise(MADV_HUGEPAGE)), so that the run's allocations fault in a few 2 MiB pages instead of
-/// thousands of 4 KiB ones. Where the C library, the kernel or a sanitizer's allocator does not allow it, it does
-/// nothing and returns zeros; the program works the same either way. Call once, early in main, before threads.
+/// thousands of 4 KiB ones. Where the C library, the kernel or a sanitizer's allocator does not allow it, or
+/// `bytes` is above 256 MiB, it does nothing and returns zeros; the program works the same either way. Call once,
+/// early in main, before threads.
 HeapReservation reserveHugePageHeap(std::size_t bytes);
 
 }  // namespace puma_blocks
