@@ -65,6 +65,9 @@ endif()
 # std::sqrt inline, without a branch to the library call that sets errno for a negative argument: the
 # distance bounds take square roots in their inner loops, and nothing here reads errno.
 target_compile_options(puma_blocks_core PRIVATE -fno-math-errno)
+# The sphere kernel's instances (scalar, AVX2, AVX-512) must round alike, lane by lane: no product may be fused
+# into a sum, which the AVX-512 instance (whose target has fused multiply-adds) would otherwise do.
+set_source_files_properties(src/collision/sphere_checker.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(PUMA_BLOCKS_SHARED AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   target_link_options(puma_blocks_core PRIVATE -Wl,-Bsymbolic-functions)
 endif()

@@ -1,5 +1,5 @@
 // The sphere checker (issue 15) on the seed's 5-block scene (scenarios/seed-5-two-stacks.yaml): amortised time a
-// configuration of SphereChecker::isValidBatch and of single isValid calls, scalar and AVX2 kernels, beside
+// configuration of SphereChecker::isValidBatch and of single isValid calls, scalar, AVX2 and AVX-512 kernels, beside
 // CollisionChecker::isValid on the same states, and the search for a colliding state among eight.
 //
 //   build/benchmarks/bench_sphere_checker --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -30,7 +30,7 @@ constexpr std::size_t kSetSize = 4096;
 struct Fixture {
   std::shared_ptr<const RobotModel> robot;
   std::unique_ptr<CollisionChecker> checker;
-  std::unique_ptr<SphereChecker> scalar, avx2;
+  std::unique_ptr<SphereChecker> scalar, avx2, avx512;
   std::vector<JointVector> sets[3];  // free, colliding, random
 
   Fixture() {
@@ -40,6 +40,8 @@ struct Fixture {
         robot, s, WorldState::initial(s), SelfCollisionMatrix::load(SelfCollisionMatrix::defaultPath(), *robot));
     scalar = std::make_unique<SphereChecker>(*checker, SphereChecker::Kernel::Scalar);
     if (SphereChecker::avx2Supported()) avx2 = std::make_unique<SphereChecker>(*checker, SphereChecker::Kernel::Avx2);
+    if (SphereChecker::avx512Supported())
+      avx512 = std::make_unique<SphereChecker>(*checker, SphereChecker::Kernel::Avx512);
     std::mt19937_64 rng(42);
     while (sets[0].size() < kSetSize || sets[1].size() < kSetSize || sets[2].size() < kSetSize) {
       JointVector q{};
@@ -58,6 +60,7 @@ const Fixture& fixture() {
 }
 
 const char* const kSetNames[] = {"free", "colliding", "random"};
+const char* const kKernelNames[] = {" scalar", " avx2", " avx512"};
 
 void perConfig(benchmark::State& state, std::size_t configs) {
   state.counters["ns_per_config"] = benchmark::Counter(static_cast<double>(configs),
@@ -67,12 +70,13 @@ void perConfig(benchmark::State& state, std::size_t configs) {
 
 const SphereChecker* kernel(benchmark::State& state) {
   const Fixture& f = fixture();
-  const SphereChecker* c = state.range(0) ? f.avx2.get() : f.scalar.get();
-  if (!c) state.SkipWithError("no AVX2 on this CPU");
+  const SphereChecker* const kernels[] = {f.scalar.get(), f.avx2.get(), f.avx512.get()};
+  const SphereChecker* c = kernels[state.range(0)];
+  if (!c) state.SkipWithError(state.range(0) == 1 ? "no AVX2 on this CPU" : "no AVX-512 on this CPU");
   return c;
 }
 
-// range(0): 0 scalar, 1 AVX2; range(1): the set.
+// range(0): 0 scalar, 1 AVX2, 2 AVX-512; range(1): the set.
 void BM_SphereBatch(benchmark::State& state) {
   const SphereChecker* c = kernel(state);
   if (!c) return;
@@ -86,7 +90,7 @@ void BM_SphereBatch(benchmark::State& state) {
     n += qs.size();
   }
   for (std::size_t i = 0; i < qs.size(); ++i) free += out[i];
-  state.SetLabel(std::string(kSetNames[state.range(1)]) + (state.range(0) ? " avx2" : " scalar"));
+  state.SetLabel(std::string(kSetNames[state.range(1)]) + kKernelNames[state.range(0)]);
   state.counters["sphere_free"] = static_cast<double>(free) / static_cast<double>(qs.size());
   perConfig(state, n);
 }
@@ -101,7 +105,7 @@ void BM_SphereSingle(benchmark::State& state) {
     i = (i + 1) % qs.size();
     ++n;
   }
-  state.SetLabel(std::string(kSetNames[state.range(1)]) + (state.range(0) ? " avx2" : " scalar"));
+  state.SetLabel(std::string(kSetNames[state.range(1)]) + kKernelNames[state.range(0)]);
   perConfig(state, n);
 }
 
@@ -125,7 +129,7 @@ void BM_SphereFind(benchmark::State& state) {
     i = (i + kSearch) % qs.size();
     n += kSearch;
   }
-  state.SetLabel(std::string(kSetNames[state.range(1)]) + (state.range(0) ? " avx2" : " scalar"));
+  state.SetLabel(std::string(kSetNames[state.range(1)]) + kKernelNames[state.range(0)]);
   state.counters["found"] = static_cast<double>(found) / static_cast<double>(searches);
   state.counters["certain"] = static_cast<double>(sure) / static_cast<double>(searches);
   perConfig(state, n);
@@ -166,9 +170,9 @@ void BM_FclIsValid(benchmark::State& state) {
   perConfig(state, n);
 }
 
-BENCHMARK(BM_SphereBatch)->ArgsProduct({{0, 1}, {0, 1, 2}});
-BENCHMARK(BM_SphereSingle)->ArgsProduct({{0, 1}, {0, 1, 2}});
-BENCHMARK(BM_SphereFind)->ArgsProduct({{0, 1}, {1, 2}});
+BENCHMARK(BM_SphereBatch)->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
+BENCHMARK(BM_SphereSingle)->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
+BENCHMARK(BM_SphereFind)->ArgsProduct({{0, 1, 2}, {1, 2}});
 BENCHMARK(BM_SphereInflated)->Arg(0)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80);
 BENCHMARK(BM_FclIsValid)->DenseRange(0, 2);
 

@@ -142,6 +142,21 @@ std::vector<JointVector> randomStates(std::size_t n, std::uint64_t seed) {
   return qs;
 }
 
+// The vector kernels this CPU runs, narrowest first.
+std::vector<SphereChecker::Kernel> vectorKernels() {
+  std::vector<SphereChecker::Kernel> kernels;
+  if (SphereChecker::avx2Supported()) kernels.push_back(SphereChecker::Kernel::Avx2);
+  if (SphereChecker::avx512Supported()) kernels.push_back(SphereChecker::Kernel::Avx512);
+  return kernels;
+}
+
+// The scalar kernel, then the vector ones.
+std::vector<SphereChecker::Kernel> allKernels() {
+  std::vector<SphereChecker::Kernel> kernels{SphereChecker::Kernel::Scalar};
+  for (const SphereChecker::Kernel k : vectorKernels()) kernels.push_back(k);
+  return kernels;
+}
+
 // Also findCollision's `certain` on each state alone: certain must mean FCL collides (the other way round from
 // the spheres' guarantee); the rate at which it spares the exact check of a colliding state is reported.
 TEST(SphereChecker, NeverFreeWhereTheExactCheckerCollides) {
@@ -286,14 +301,16 @@ TEST(SphereChecker, CoverBatchFreeHoldsOverItsWholeStretch) {
     spheres.coverBatch(qs.data(), qs.size(), unit, 0.0, zero.get());
     for (std::size_t i = 0; i < qs.size(); ++i) ASSERT_EQ(zero[i], plain[i]) << describe(c) << " state " << i;
     for (const double fraction : {0.01, 0.05, 0.2}) {
-      for (std::size_t i = 0; i + 8 <= qs.size(); i += 8) {
+      // Batches of 24: on AVX-512, one of 16 lanes and a rest of 8 on AVX2.
+      constexpr std::size_t kBatch = 24;
+      for (std::size_t i = 0; i + kBatch <= qs.size(); i += kBatch) {
         JointVector dq{};
-        const bool wrist = (i / 8) % 2 == 0;  // every other batch turns joint 5 a lot
+        const bool wrist = (i / kBatch) % 2 == 0;  // every other batch turns joint 5 a lot
         for (std::size_t j = 0; j < kDof; ++j) dq[j] = 0.5 * normal(rng) + (wrist && j == 4 ? 2.0 : 0.0);
-        bool free[8], free_scalar[8];
-        spheres.coverBatch(&qs[i], 8, dq, fraction, free);
-        scalar.coverBatch(&qs[i], 8, dq, fraction, free_scalar);
-        for (std::size_t l = 0; l < 8; ++l) {
+        bool free[kBatch], free_scalar[kBatch];
+        spheres.coverBatch(&qs[i], kBatch, dq, fraction, free);
+        scalar.coverBatch(&qs[i], kBatch, dq, fraction, free_scalar);
+        for (std::size_t l = 0; l < kBatch; ++l) {
           ASSERT_EQ(free[l], free_scalar[l]) << describe(c) << " state " << i + l;
           ++total;
           if (!free[l]) continue;
@@ -334,52 +351,61 @@ TEST(SphereChecker, InflatedRejectsABadDelta) {
   EXPECT_THROW(spheres.inflated(std::numeric_limits<double>::quiet_NaN()), InputError);
 }
 
+// Every kernel gives the scalar kernel's answers, alone and in batches of any start and length (for AVX-512,
+// lengths on both sides of its 16-lane batches and of the 8-state rest it leaves to AVX2).
 TEST(SphereChecker, KernelsSingleAndBatchedCallsAgree) {
-  if (!SphereChecker::avx2Supported()) GTEST_SKIP() << "this CPU has no AVX2";
+  const std::vector<SphereChecker::Kernel> vector_kernels = vectorKernels();
+  if (vector_kernels.empty()) GTEST_SKIP() << "this CPU has no AVX2";
+  EXPECT_EQ(SphereChecker::autoKernel(), vector_kernels.back());
   for (std::size_t k = 0; k < cases().size(); ++k) {
     const Case& c = cases()[k];
     const CollisionChecker exact = checkerFor(c);
     const SphereChecker scalar(exact, SphereChecker::Kernel::Scalar);
-    const SphereChecker avx2(exact, SphereChecker::Kernel::Avx2);
     EXPECT_EQ(scalar.lanes(), 1u);
-    EXPECT_EQ(avx2.lanes(), 8u);
-    EXPECT_EQ(SphereChecker(exact).kernel(), SphereChecker::Kernel::Avx2);
+    EXPECT_EQ(SphereChecker(exact).kernel(), SphereChecker::autoKernel());
     std::vector<JointVector> qs = randomStates(40'003, 77 + k);
     qs[5][2] = std::numeric_limits<double>::quiet_NaN();
     qs[6][0] = std::numeric_limits<double>::infinity();
     qs[7][4] = 1e6;
     std::unique_ptr<bool[]> a(new bool[qs.size()]), b(new bool[qs.size()]);
     scalar.isValidBatch(qs.data(), qs.size(), a.get());
-    avx2.isValidBatch(qs.data(), qs.size(), b.get());
-    std::size_t differ = 0, single = 0, free = 0;
-    for (std::size_t i = 0; i < qs.size(); ++i) {
-      differ += a[i] != b[i];
-      single += scalar.isValid(qs[i]) != a[i];
-      single += avx2.isValid(qs[i]) != a[i];
-      free += a[i];
-    }
-    EXPECT_EQ(differ, 0u) << describe(c);
-    EXPECT_EQ(single, 0u) << describe(c);
+    std::size_t free = 0;
+    for (std::size_t i = 0; i < qs.size(); ++i) free += a[i];
     EXPECT_GT(free, 0u) << describe(c);
-    EXPECT_FALSE(a[5] || a[6] || a[7] || b[5] || b[6] || b[7]);
-    // A search of one state is decided in full by either kernel (AVX2 fills its lanes with copies of it), so
-    // the two agree on it, `certain` too.
-    std::size_t search_differ = 0, certain_found = 0;
-    for (std::size_t i = 0; i < qs.size(); ++i) {
-      bool fa = false, ca = false, fb = false, cb = false;
-      const bool found_a = scalar.findCollision(&qs[i], 1, &fa, &ca) == 0;
-      const bool found_b = avx2.findCollision(&qs[i], 1, &fb, &cb) == 0;
-      search_differ += found_a != found_b || found_a != !a[i] || (found_a && (fa != fb || ca != cb));
-      certain_found += found_a && ca;
-    }
-    EXPECT_EQ(search_differ, 0u) << describe(c);
-    EXPECT_GT(certain_found, 0u) << describe(c);
-    // Batches that start and end anywhere (the tail batch padded) give the same answers.
-    for (std::size_t begin : {1u, 3u, 9u}) {
-      const std::size_t n = 21;
-      bool out[n];
-      avx2.isValidBatch(qs.data() + begin, n, out);
-      for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(out[i], a[begin + i]) << describe(c) << " " << begin + i;
+    EXPECT_FALSE(a[5] || a[6] || a[7]);
+    for (const SphereChecker::Kernel kernel : vector_kernels) {
+      const SphereChecker vec(exact, kernel);
+      EXPECT_EQ(vec.kernel(), kernel);
+      EXPECT_EQ(vec.lanes(), 8u);
+      vec.isValidBatch(qs.data(), qs.size(), b.get());
+      std::size_t differ = 0, single = 0;
+      for (std::size_t i = 0; i < qs.size(); ++i) {
+        differ += a[i] != b[i];
+        single += scalar.isValid(qs[i]) != a[i];
+        single += vec.isValid(qs[i]) != a[i];
+      }
+      EXPECT_EQ(differ, 0u) << describe(c);
+      EXPECT_EQ(single, 0u) << describe(c);
+      // A search of one state is decided in full by either kernel (a vector kernel fills its lanes with copies
+      // of it), so the two agree on it, `certain` too.
+      std::size_t search_differ = 0, certain_found = 0;
+      for (std::size_t i = 0; i < qs.size(); ++i) {
+        bool fa = false, ca = false, fb = false, cb = false;
+        const bool found_a = scalar.findCollision(&qs[i], 1, &fa, &ca) == 0;
+        const bool found_b = vec.findCollision(&qs[i], 1, &fb, &cb) == 0;
+        search_differ += found_a != found_b || found_a != !a[i] || (found_a && (fa != fb || ca != cb));
+        certain_found += found_a && ca;
+      }
+      EXPECT_EQ(search_differ, 0u) << describe(c);
+      EXPECT_GT(certain_found, 0u) << describe(c);
+      // Batches that start and end anywhere (the tail batch padded) give the same answers.
+      for (std::size_t begin : {1u, 3u, 9u}) {
+        for (std::size_t n : {7u, 8u, 9u, 16u, 17u, 21u, 24u, 25u, 40u}) {
+          bool out[40];
+          vec.isValidBatch(qs.data() + begin, n, out);
+          for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(out[i], a[begin + i]) << describe(c) << " " << begin + i;
+        }
+      }
     }
   }
 }
@@ -387,8 +413,7 @@ TEST(SphereChecker, KernelsSingleAndBatchedCallsAgree) {
 // findCollision against the full answers: qs[0 .. b) free, the batch at b holds a colliding state, and every
 // state it flags collides; runs of every length and start, so the search crosses batches and ends in a padded one.
 TEST(SphereChecker, FindCollisionStopsAtTheFirstCollidingBatchAndFlagsOnlyCollisions) {
-  std::vector<SphereChecker::Kernel> kernels{SphereChecker::Kernel::Scalar};
-  if (SphereChecker::avx2Supported()) kernels.push_back(SphereChecker::Kernel::Avx2);
+  const std::vector<SphereChecker::Kernel> kernels = allKernels();
   const Case c{"seed-5-two-stacks", true, 0.005};
   const CollisionChecker exact = checkerFor(c);
   std::vector<JointVector> qs = randomStates(4'000, 4242);
@@ -428,15 +453,14 @@ TEST(SphereChecker, FindCollisionStopsAtTheFirstCollidingBatchAndFlagsOnlyCollis
     EXPECT_GT(found, searches / 4);
     EXPECT_LT(found, searches);
     // With eight lanes the search stops before deciding every lane of some batches: that is its point.
-    EXPECT_TRUE(kernel != SphereChecker::Kernel::Avx2 || partial > 0);
+    EXPECT_TRUE(kernel == SphereChecker::Kernel::Scalar || partial > 0);
   }
 }
 
 // certainBatch: every state's certain contacts, the same on both kernels and in any batch as a search of that state
 // alone finds them, and each one a collision for FCL.
 TEST(SphereChecker, CertainBatchAnswersAsOneStateSearchesAndOnlyWhereFclCollides) {
-  std::vector<SphereChecker::Kernel> kernels{SphereChecker::Kernel::Scalar};
-  if (SphereChecker::avx2Supported()) kernels.push_back(SphereChecker::Kernel::Avx2);
+  const std::vector<SphereChecker::Kernel> kernels = allKernels();
   for (std::size_t k = 0; k < cases().size(); ++k) {
     const Case& c = cases()[k];
     const CollisionChecker exact = checkerFor(c);
@@ -460,14 +484,17 @@ TEST(SphereChecker, CertainBatchAnswersAsOneStateSearchesAndOnlyWhereFclCollides
       EXPECT_EQ(wrong, 0u) << describe(c);
       EXPECT_GT(found, qs.size() / 50) << describe(c);
       EXPECT_FALSE(certain[3] || certain[4]);
-      // A batch that starts anywhere gives the same answers.
-      bool part[13];
-      spheres.certainBatch(qs.data() + 5, 13, part);
-      for (std::size_t i = 0; i < 13; ++i) EXPECT_EQ(part[i], certain[5 + i]) << describe(c);
+      // A batch that starts anywhere gives the same answers, whatever its length.
+      for (const std::size_t n : {13u, 16u, 25u}) {
+        bool part[25];
+        spheres.certainBatch(qs.data() + 5, n, part);
+        for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(part[i], certain[5 + i]) << describe(c);
+      }
       answers.push_back(std::move(certain));
     }
-    for (std::size_t i = 0; answers.size() == 2 && i < qs.size(); ++i)
-      ASSERT_EQ(answers[0][i], answers[1][i]) << describe(c) << " state " << i;
+    for (std::size_t k = 1; k < answers.size(); ++k)
+      for (std::size_t i = 0; i < qs.size(); ++i)
+        ASSERT_EQ(answers[0][i], answers[k][i]) << describe(c) << " kernel " << k << ", state " << i;
   }
 }
 

@@ -1,6 +1,7 @@
 // The sphere checker: the CollisionChecker's shapes and pairs, read once from its insides, turned into spheres
 // and single-precision constants; each batch runs forward kinematics and the sphere tests in
-// structure-of-arrays form (sphere_kernel.inc), compiled twice: plain floats and AVX2, chosen at run time.
+// structure-of-arrays form (sphere_kernel.inc), compiled three times: plain floats, AVX2 and AVX-512, chosen at
+// run time.
 
 #include "puma_blocks/collision/sphere_checker.h"
 
@@ -258,6 +259,90 @@ struct Ops {
 }  // namespace avx2
 #pragma GCC pop_options
 
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq")
+// GCC 12's AVX-512 headers start some intrinsics from a deliberately uninitialised vector (_mm512_undefined_ps).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+namespace avx512 {
+// Sixteen lanes, masks in mask registers. The same operations as the AVX2 kernel's, lane by lane.
+struct Ops {
+  using F = __m512;
+  using M = __mmask16;
+  static constexpr std::size_t kLanes = 16;
+  static F set(float v) { return _mm512_set1_ps(v); }
+  static F add(F a, F b) { return _mm512_add_ps(a, b); }
+  static F sub(F a, F b) { return _mm512_sub_ps(a, b); }
+  static F mul(F a, F b) { return _mm512_mul_ps(a, b); }
+  // (a < b ? b : a), as the scalar max: vmaxps returns its second operand unless the first is larger.
+  static F max(F a, F b) { return _mm512_max_ps(b, a); }
+  static F abs(F a) { return _mm512_andnot_ps(_mm512_set1_ps(-0.0f), a); }
+  static F neg(F a) { return _mm512_xor_ps(_mm512_set1_ps(-0.0f), a); }
+  static F sqrt(F a) { return _mm512_sqrt_ps(a); }
+  static M le(F a, F b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
+  static F select(M m, F a, F b) { return _mm512_mask_blend_ps(m, b, a); }
+  static M none() { return 0; }
+  static M all_lanes() { return 0xffff; }
+  static M both(M a, M b) { return static_cast<M>(a & b); }
+  static M either(M a, M b) { return static_cast<M>(a | b); }
+  static M butNot(M a, M b) { return static_cast<M>(a & ~b); }
+  static bool any(M m) { return m != 0; }
+  static bool all(M m) { return m == 0xffff; }
+  static bool lane(M m, std::size_t l) { return (m >> l) & 1; }
+  static M fromBits(std::uint32_t bits) { return static_cast<M>(bits); }
+  static void reduce(const double* q, F& r, M& swap, M& neg_s, M& neg_c) {
+    const __m512d two_over_pi = _mm512_set1_pd(0.63661977236758134308), half_pi = _mm512_set1_pd(1.57079632679489661923);
+    __m256 rr[2];
+    __m256i nn[2];
+    for (int h = 0; h < 2; ++h) {
+      const __m512d x = _mm512_loadu_pd(q + 8 * h);
+      const __m512d k = _mm512_roundscale_pd(_mm512_mul_pd(x, two_over_pi), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+      rr[h] = _mm512_cvtpd_ps(_mm512_sub_pd(x, _mm512_mul_pd(k, half_pi)));
+      nn[h] = _mm512_cvtpd_epi32(k);
+    }
+    r = _mm512_insertf32x8(_mm512_castps256_ps512(rr[0]), rr[1], 1);
+    const __m512i n = _mm512_inserti64x4(_mm512_castsi256_si512(nn[0]), nn[1], 1);
+    const __m512i one = _mm512_set1_epi32(1), two = _mm512_set1_epi32(2);
+    swap = _mm512_test_epi32_mask(n, one);
+    neg_s = _mm512_test_epi32_mask(n, two);
+    neg_c = _mm512_test_epi32_mask(_mm512_add_epi32(n, one), two);
+  }
+};
+#include "sphere_kernel.inc"
+}  // namespace avx512
+#pragma GCC diagnostic pop
+#pragma GCC pop_options
+
+// The AVX-512 kernel's entry points: sixteen lanes pay only where a batch fills most of them. Measured
+// (bench_sphere_checker, seed-5): a full batch costs 37 against 63 ns a free state on AVX2, but 16 lanes cost
+// 1.2 times what 8 do, so a rest of 8 or fewer runs on the AVX2 kernel; and a search (findCollision), which stops
+// at its first colliding batch and mostly holds 8 states or fewer in the planner, stays on AVX2 entirely
+// (bench_planning's across-the-wall RRTConnect took 0.37 against 0.35 ms with every batch on 16 lanes).
+namespace avx512 {
+// How many of `count` configurations the 16-lane batches take: all but a rest of at most 8.
+inline std::size_t wideCount(std::size_t count) {
+  const std::size_t full = count / W * W;
+  return count - full > avx2::W ? count : full;
+}
+inline void validBatchWide(const SphereModel& m, const JointVector* qs, std::size_t count, bool* valid) {
+  const std::size_t wide = wideCount(count);
+  validBatch(m, qs, wide, valid);
+  avx2::validBatch(m, qs + wide, count - wide, valid + wide);
+}
+inline void certainBatchWide(const SphereModel& m, const JointVector* qs, std::size_t count, bool* certain) {
+  const std::size_t wide = wideCount(count);
+  certainBatch(m, qs, wide, certain);
+  avx2::certainBatch(m, qs + wide, count - wide, certain + wide);
+}
+inline void grownBatchWide(const SphereModel& m, const JointVector* qs, std::size_t count, const Growth& grow,
+                           bool* free) {
+  const std::size_t wide = wideCount(count);
+  grownBatch(m, qs, wide, grow, free);
+  avx2::grownBatch(m, qs + wide, count - wide, grow, free + wide);
+}
+}  // namespace avx512
+
 using BatchKernel = void (*)(const SphereModel&, const JointVector*, std::size_t, bool*);
 using GrownKernel = void (*)(const SphereModel&, const JointVector*, std::size_t, const Growth&, bool*);
 using FindKernel = std::size_t (*)(const SphereModel&, const JointVector*, std::size_t, bool*, bool*);
@@ -283,6 +368,7 @@ struct SphereChecker::Impl {
   FindKernel find = nullptr;
   CertainKernel certain = nullptr;
   GrownKernel grown = nullptr;
+  std::size_t lanes = 1;
 };
 
 
@@ -290,6 +376,17 @@ bool SphereChecker::avx2Supported() {
   static const bool supported = __builtin_cpu_supports("avx2");
   return supported;
 }
+
+bool SphereChecker::avx512Supported() {
+  static const bool supported = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+  return supported;
+}
+
+SphereChecker::Kernel SphereChecker::autoKernel() {
+  if (avx512Supported()) return Kernel::Avx512;
+  return avx2Supported() ? Kernel::Avx2 : Kernel::Scalar;
+}
+
 
 SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : impl_(std::make_unique<Impl>()) {
   const CollisionChecker::Impl& c = *checker.impl_;
@@ -443,14 +540,25 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
     m.self.push_back(s);
   }
 
-  if (kernel == Kernel::Auto) kernel = avx2Supported() ? Kernel::Avx2 : Kernel::Scalar;
+  if (kernel == Kernel::Auto) kernel = autoKernel();
   if (kernel == Kernel::Avx2 && !avx2Supported())
     throw InputError("SphereChecker", "kernel", "is AVX2, which this CPU does not support");
+  if (kernel == Kernel::Avx512 && !avx512Supported())
+    throw InputError("SphereChecker", "kernel", "is AVX-512, which this CPU does not support");
   impl_->kernel = kernel;
-  impl_->run = kernel == Kernel::Avx2 ? &avx2::validBatch : &scalar::validBatch;
-  impl_->find = kernel == Kernel::Avx2 ? &avx2::findCollision : &scalar::findCollision;
-  impl_->certain = kernel == Kernel::Avx2 ? &avx2::certainBatch : &scalar::certainBatch;
-  impl_->grown = kernel == Kernel::Avx2 ? &avx2::grownBatch : &scalar::grownBatch;
+  const auto use = [this](std::size_t lanes, BatchKernel run, FindKernel find, CertainKernel certain, GrownKernel grown) {
+    impl_->lanes = lanes;
+    impl_->run = run;
+    impl_->find = find;
+    impl_->certain = certain;
+    impl_->grown = grown;
+  };
+  if (kernel == Kernel::Avx512)
+    use(avx2::W, &avx512::validBatchWide, &avx2::findCollision, &avx512::certainBatchWide, &avx512::grownBatchWide);
+  else if (kernel == Kernel::Avx2)
+    use(avx2::W, &avx2::validBatch, &avx2::findCollision, &avx2::certainBatch, &avx2::grownBatch);
+  else
+    use(scalar::W, &scalar::validBatch, &scalar::findCollision, &scalar::certainBatch, &scalar::grownBatch);
 }
 
 SphereChecker::SphereChecker(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -548,7 +656,7 @@ void SphereChecker::certainBatch(const JointVector* qs, std::size_t count, bool*
 }
 
 SphereChecker::Kernel SphereChecker::kernel() const { return impl_->kernel; }
-std::size_t SphereChecker::lanes() const { return impl_->kernel == Kernel::Avx2 ? avx2::W : scalar::W; }
+std::size_t SphereChecker::lanes() const { return impl_->lanes; }
 std::size_t SphereChecker::sphereCount() const { return impl_->model.spheres.size(); }
 
 }  // namespace puma_blocks

@@ -1,7 +1,7 @@
 #pragma once
 // A vectorised, conservative validity check: the arm (and a held block) as spheres, tested W configurations at a
-// time in structure-of-arrays form (8 floats per AVX2 register) against the world's boxes and cylinders and
-// against each other. "Free" here implies free for the CollisionChecker it is built from; "colliding" may be a
+// time in structure-of-arrays form (8 floats per AVX2 register, 16 per AVX-512 one) against the world's boxes
+// and cylinders and against each other. "Free" here implies free for the CollisionChecker it is built from; "colliding" may be a
 // false alarm where the spheres stick out of a shape (callers confirm those with the exact checker).
 
 #include <cstddef>
@@ -38,9 +38,12 @@ class SphereChecker {
  public:
   /// Which kernel runs the batches.
   enum class Kernel {
-    Auto,    ///< AVX2 when the CPU has it (checked once, at construction), else Scalar
+    Auto,    ///< the widest the CPU has (checked once): Avx512, else Avx2, else Scalar
     Scalar,  ///< one configuration at a time, plain float arithmetic
-    Avx2     ///< eight configurations at a time; \throws InputError at construction when the CPU lacks AVX2
+    Avx2,    ///< eight configurations at a time; \throws InputError at construction when the CPU lacks AVX2
+    /// sixteen at a time where a batch holds more than eight, the rest and the searches (findCollision) eight
+    /// at a time as Avx2; \throws InputError at construction when the CPU lacks AVX-512 F and DQ
+    Avx512
   };
   /// Added to every distance threshold, metres: covers float rounding of the forward kinematics and tests
   /// (well under 1e-5 m for the Puma's reach) and libccd's tolerance in the exact checker.
@@ -89,12 +92,16 @@ class SphereChecker {
   /// table calls apart every cell the stretch's angles of that joint fall in. Computed in batches of lanes();
   /// all false for non-finite input or a model with more than 256 self pairs. Allocation-free.
   void coverBatch(const JointVector* qs, std::size_t count, const JointVector& dq, double fraction, bool* free) const;
-  /// The kernel in use (Scalar or Avx2).
+  /// The kernel in use (Scalar, Avx2 or Avx512).
   Kernel kernel() const;
-  /// Configurations per batch of that kernel: 8 (AVX2) or 1.
+  /// Configurations per batch of findCollision: 8 (AVX2 and AVX-512) or 1.
   std::size_t lanes() const;
   /// Whether this CPU runs the AVX2 kernel.
   static bool avx2Supported();
+  /// Whether this CPU runs the AVX-512 kernel (AVX-512 F and DQ).
+  static bool avx512Supported();
+  /// The kernel Kernel::Auto picks on this CPU.
+  static Kernel autoKernel();
   /// Spheres covering the arm and the held block (the bounding spheres not counted).
   std::size_t sphereCount() const;
 
