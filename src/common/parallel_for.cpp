@@ -4,14 +4,19 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <system_error>
 #include <thread>
 #include <vector>
 
+#include "puma_blocks/common/worker_pool.h"
+
 namespace puma_blocks {
 
 unsigned defaultThreads() noexcept {
-  return std::clamp(std::thread::hardware_concurrency(), 1u, kMaxThreads);
+  // Read once: std::thread::hardware_concurrency() reads a file under /sys each time (about 6 us here).
+  static const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, kMaxThreads);
+  return threads;
 }
 
 void parallelFor(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& work) {
@@ -35,17 +40,21 @@ void parallelFor(std::size_t n, unsigned threads, const std::function<void(std::
       }
     }
   };
-  std::vector<std::thread> pool;
-  pool.reserve(count - 1);
+  // Helpers from the process's pool; where it has none to spare, the threads that have one do the rest.
+  WorkerPool& pool = WorkerPool::shared();
+  std::vector<WorkerPool::Ticket> helpers;
+  helpers.reserve(count - 1);
   for (std::size_t t = 1; t < count; ++t) {
+    std::optional<WorkerPool::Ticket> ticket;
     try {
-      pool.emplace_back(run);
-    } catch (const std::system_error&) {  // no more threads to be had: the ones running do the rest
-      break;
+      ticket = pool.tryStart(run);
+    } catch (const std::system_error&) {  // no more threads to be had
     }
+    if (!ticket) break;
+    helpers.push_back(*ticket);
   }
   run();
-  for (std::thread& t : pool) t.join();
+  for (const WorkerPool::Ticket& t : helpers) pool.wait(t);
   if (error) std::rethrow_exception(error);
 }
 

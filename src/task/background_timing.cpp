@@ -1,15 +1,24 @@
 #include "puma_blocks/task/background_timing.h"
 
+#include <system_error>
 #include <utility>
 
 namespace puma_blocks {
 
 BackgroundTiming::BackgroundTiming(const KinematicLimits& limits, const TimingOptions& options)
-    : limits_(limits), options_(options), timings_(std::make_unique<SpanTimings>()), thread_([this] { work(); }) {}
+    : limits_(limits), options_(options), timings_(std::make_unique<SpanTimings>()) {
+  // On a worker of the process's pool. Where none is free, nothing is timed ahead: the task times it all itself,
+  // to the same answer.
+  try {
+    ticket_ = WorkerPool::shared().tryStart([this] { work(); });
+  } catch (const std::system_error&) {
+  }
+}
 
 BackgroundTiming::~BackgroundTiming() { finish(); }
 
 void BackgroundTiming::add(const std::vector<PathSegment>& segments) {
+  if (!ticket_) return;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     incoming_.insert(incoming_.end(), segments.begin(), segments.end());
@@ -23,7 +32,9 @@ std::unique_ptr<SpanTimings> BackgroundTiming::finish() {
     stop_ = true;
   }
   wake_.notify_one();
-  if (thread_.joinable()) thread_.join();
+  if (!ticket_) return nullptr;
+  WorkerPool::shared().wait(*ticket_);
+  ticket_.reset();
   return std::move(timings_);
 }
 
