@@ -1,6 +1,8 @@
 // The inline sin/cos and atan2 of the kinematics hot paths against the C library, computed in long double.
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -97,6 +99,23 @@ TEST(FastAtan2, AgreesWithStdOnZerosSignsAndSpecialValues) {
   }
   EXPECT_TRUE(std::isnan(fastAtan2(std::nan(""), 1.0)));
   EXPECT_TRUE(std::isnan(fastAtan2(1.0, std::nan(""))));
+}
+
+TEST(NextFloatUp, IsStdNextafterTowardsInfinityForEveryNonNegativeFloat) {
+  const float inf = std::numeric_limits<float>::infinity();
+  for (const float x : {0.0f, -0.0f, std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::min(),
+                        1.0f, 0.1f, 3.4e38f, std::numeric_limits<float>::max()})
+    EXPECT_EQ(detail::nextFloatUp(x), std::nextafter(x, inf)) << x;
+  EXPECT_EQ(detail::nextFloatUp(inf), inf);
+  EXPECT_TRUE(std::isnan(detail::nextFloatUp(std::numeric_limits<float>::quiet_NaN())));
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<std::uint32_t> bits(0, 0x7f7fffffu);  // every finite non-negative float
+  for (int k = 0; k < 100'000; ++k) {
+    const std::uint32_t b = bits(rng);
+    float x = 0.0f;
+    std::memcpy(&x, &b, sizeof x);
+    ASSERT_EQ(detail::nextFloatUp(x), std::nextafter(x, inf)) << x;
+  }
 }
 
 }  // namespace

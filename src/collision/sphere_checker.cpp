@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "../model/fast_math.h"
 #include "checker_impl.h"
 #include "joint_angle_table.h"
 #include "sphere_model.h"
@@ -596,7 +597,9 @@ void SphereChecker::coverBatch(const JointVector* qs, std::size_t count, const J
   const auto reach = [&](const double* per_joint) {
     double r = 0.0;
     for (std::size_t j = 0; j < kDof; ++j) r += std::abs(dq[j]) * per_joint[j];
-    return std::nextafter(static_cast<float>(r * fraction), std::numeric_limits<float>::infinity());
+    // Inline, not std::nextafter: one a shape and a self pair each batch, and the libm call was 1.7 % of a planner
+    // run's instructions.
+    return detail::nextFloatUp(static_cast<float>(r * fraction));
   };
   Growth grow;
   for (std::size_t i = 0; i < m.shapes.size(); ++i) grow.shape[i] = reach(m.shapes[i].reach);

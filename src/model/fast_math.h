@@ -1,5 +1,6 @@
 #pragma once
-// Inline sin/cos and atan2 for the kinematics hot paths (internal to the core library).
+// Inline sin/cos and atan2 for the kinematics hot paths, and a float's next value up for the sphere checker's
+// rounding (internal to the core library).
 //
 // glibc's sincos and atan2 are out-of-line calls that made up most of the time of the DH product and of the
 // closed-form inverse kinematics (benchmarks/README.md, tuning history). These versions are plain arithmetic the compiler
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 namespace puma_blocks::detail {
 
@@ -132,6 +134,18 @@ inline double fastAtan2(double y, double x) {
   a = selectBits(ay > ax, (kPiOver2Hi - a) + kPiOver2Lo, a);  // atan(ay / ax) = pi/2 - atan(ax / ay)
   a = selectBits(x < 0.0, (kPiHi - a) + kPiLo, a);            // left half-plane
   return std::copysign(a, y);
+}
+
+/// \brief std::nextafter(x, +infinity) for x >= 0 or NaN (NaN and +infinity are returned as they are), as plain
+/// arithmetic on the bits: std::nextafter is a libm call.
+inline float nextFloatUp(float x) {
+  if (!(x < std::numeric_limits<float>::infinity())) return x;
+  if (x == 0.0f) return std::numeric_limits<float>::denorm_min();
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  ++bits;
+  std::memcpy(&x, &bits, sizeof bits);
+  return x;
 }
 
 }  // namespace puma_blocks::detail

@@ -29,6 +29,24 @@ constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 constexpr std::size_t kWindow = 16;
 constexpr unsigned int kSmallSkip = 2;
 
+// State t of the motion from a along `motion` (b - a), to the bit as RealVectorStateSpace::interpolate makes it
+// (from + (to - from) * t), without an OMPL state and a virtual call for each.
+JointVector along(const JointVector& a, const JointVector& motion, double t) {
+  JointVector q{};
+  for (std::size_t j = 0; j < kDof; ++j) q[j] = a[j] + motion[j] * t;
+  return q;
+}
+
+// std::lround(f * n) for a fraction f that is a multiple of 1/8 (the probes'): f * n and the half added are exact,
+// so truncating rounds as lround does, without its libm call.
+unsigned int roundedStep(double f, unsigned int n) { return static_cast<unsigned int>(f * n + 0.5); }
+
+JointVector motionOf(const JointVector& a, const JointVector& b) {
+  JointVector m{};
+  for (std::size_t j = 0; j < kDof; ++j) m[j] = b[j] - a[j];
+  return m;
+}
+
 // Whether some qs[i] (count <= kMaxSearch) collides as `exactCollides` judges it, asking it only about states the
 // spheres call colliding and not certainly so (an inner sphere deep in a world object). The spheres stop at the
 // first they find (SphereChecker::findCollision): most batches these searches send collide, and one confirmed
@@ -87,16 +105,14 @@ bool ArmMotionValidator::collidesAtSphereProbes(const ob::State* s1, const ob::S
   static_assert(kCount <= kMaxSearch);
   std::array<JointVector, kCount> qs;
   std::size_t filled = 0;
-  ob::State* probe = si_->allocState();
+  const JointVector a = toJointVector(s1), motion = motionOf(a, toJointVector(s2));
   unsigned int previous[kCount] = {};
   for (const double t : kProbes) {
-    const unsigned int i = t == 1.0 ? n : static_cast<unsigned int>(std::lround(t * n));
+    const unsigned int i = t == 1.0 ? n : roundedStep(t, n);
     if (i == 0 || (i >= n && t != 1.0) || std::find(previous, previous + filled, i) != previous + filled) continue;
     previous[filled] = i;
-    si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
-    qs[filled++] = toJointVector(probe);
+    qs[filled++] = along(a, motion, static_cast<double>(i) / n);
   }
-  si_->freeState(probe);
   std::uint64_t exact = 0;
   const bool hit = exactCollisionAmong(
       *spheres_, qs.data(), filled, [this](const JointVector& q) { return !checker_->isValid(q); }, exact);
@@ -108,8 +124,7 @@ bool ArmMotionValidator::collidesAtSphereProbes(const ob::State* s1, const ob::S
 unsigned int ArmMotionValidator::firstInvalid(const ob::State* s1, const ob::State* s2, unsigned int n,
                                               bool check_last) const {
   const JointVector a = toJointVector(s1), b = toJointVector(s2);
-  JointVector motion{};
-  for (std::size_t j = 0; j < kDof; ++j) motion[j] = b[j] - a[j];
+  const JointVector motion = motionOf(a, b);
   ob::State* probe = si_->allocState();
   // State i is known free (i = 0: s1, valid by OMPL's contract; it is not trusted: a colliding state has no
   // safe displacement). Near obstacles the bound rarely allows a skip, so after a query that allows none the
@@ -155,14 +170,13 @@ unsigned int ArmMotionValidator::firstInvalid(const ob::State* s1, const ob::Sta
 
 bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::State* s2, unsigned int n) const {
   const JointVector a = toJointVector(s1), b = toJointVector(s2);
-  JointVector motion{};
-  for (std::size_t j = 0; j < kDof; ++j) motion[j] = b[j] - a[j];
+  const JointVector motion = motionOf(a, b);
   // The coarse probes' states are known valid: the unknown states are the (at most 8) intervals between them.
   std::array<Interval, kMaxStretches> pending;
   std::size_t count = 0;
   unsigned int lo = 1;
   for (const double t : kProbeOrder) {
-    const unsigned int i = static_cast<unsigned int>(std::lround(t * n));
+    const unsigned int i = roundedStep(t, n);
     if (i < lo || i >= n) continue;
     if (i > lo) pending[count++] = Interval{lo, i - 1};
     lo = i + 1;
@@ -200,8 +214,7 @@ bool ArmMotionValidator::coverStretches(const ob::State* s1, const ob::State* s2
         const Interval& v = pending[begin + l];
         at[l] = v.lo + (v.hi - v.lo) / 2;
         reach = std::max({reach, at[l] - v.lo, v.hi - at[l]});
-        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(at[l]) / n, probe);
-        middle[l] = toJointVector(probe);
+        middle[l] = along(a, motion, static_cast<double>(at[l]) / n);
       }
       bool free[kBatch];
       spheres_->coverBatch(middle.data(), batch, motion, static_cast<double>(reach) / n, free);
@@ -265,10 +278,7 @@ bool ArmMotionValidator::bisectInterval(const ob::State* s1, const ob::State* s2
       const unsigned int first = m - std::min(m - v.lo, static_cast<unsigned int>(kWindow / 2 - 1));
       const unsigned int last = std::min(v.hi, first + static_cast<unsigned int>(kWindow) - 1);
       std::size_t count = 0;
-      for (unsigned int i = first; i <= last; ++i) {
-        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
-        window[count++] = toJointVector(probe);
-      }
+      for (unsigned int i = first; i <= last; ++i) window[count++] = along(a, motion, static_cast<double>(i) / n);
       raked += count;
       valid = !exactCollisionAmong(*spheres_, window.data(), count, exactCollides, exact);
       if (first > v.lo) stack[top++] = Interval{v.lo, first - 1};
@@ -345,12 +355,9 @@ bool ArmMotionValidator::screenPolyline(const JointVector* points, std::size_t c
     // States i / n of the motion, as checkMotion interpolates them (RealVectorStateSpace::interpolate).
     const unsigned int n = stepCount(x, y);
     for (const double f : {0.5, 0.25, 0.75}) {
-      const auto i = static_cast<unsigned int>(std::lround(f * n));
+      const unsigned int i = roundedStep(f, n);
       if (i == 0 || i >= n) continue;
-      const double t = static_cast<double>(i) / n;
-      JointVector q{};
-      for (std::size_t j = 0; j < kDof; ++j) q[j] = x[j] + (y[j] - x[j]) * t;
-      add(q);
+      add(along(x, motionOf(x, y), static_cast<double>(i) / n));
     }
   }
   if (ok && filled > 0) flush();
