@@ -1,6 +1,10 @@
 #include "puma_blocks/task/tool_line.h"
 
 #include <cmath>
+#include <memory>
+
+#include "puma_blocks/collision/sphere_checker.h"
+#include "puma_blocks/common/input_error.h"
 
 namespace puma_blocks {
 
@@ -93,9 +97,22 @@ std::vector<JointVector> ToolLine::sample(const CollisionChecker& checker, doubl
   return out;
 }
 
-bool ToolLine::valid(const CollisionChecker& checker, double max_step) const {
-  for (const JointVector& q : sample(checker, max_step))
-    if (!checker.isValid(q)) return false;
+bool ToolLine::valid(const CollisionChecker& checker, double max_step, StateChecker screen) const {
+  const std::vector<JointVector> qs = sample(checker, max_step);
+  std::unique_ptr<bool[]> free;
+  if (screen == StateChecker::Spheres) {
+    // Measured on seed-5: the spheres flag none of the 2,534 samples of its 32 lines, which FCL took 12 M
+    // instructions to check; building the model for a line's scene costs about 0.1 M.
+    try {
+      const SphereChecker spheres(checker);
+      free.reset(new bool[qs.size()]);
+      spheres.isValidBatch(qs.data(), qs.size(), free.get());
+    } catch (const InputError&) {  // a scene the sphere model does not take: the checker decides alone
+      free.reset();
+    }
+  }
+  for (std::size_t i = 0; i < qs.size(); ++i)
+    if (!(free && free[i]) && !checker.isValid(qs[i])) return false;
   return true;
 }
 

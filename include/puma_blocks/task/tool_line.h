@@ -8,6 +8,7 @@
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/model/inverse_kinematics.h"
 #include "puma_blocks/model/robot_model.h"
+#include "puma_blocks/planning/motion_planner.h"
 
 namespace puma_blocks {
 
@@ -33,8 +34,10 @@ class ToolLine {
   /// Samples dense enough that no point of the arm moves more than `max_step` between two of them
   /// (start and end included).
   std::vector<JointVector> sample(const CollisionChecker& checker, double max_step) const;
-  /// Whether every sample (at `max_step`) is collision-free on `checker`'s scene.
-  bool valid(const CollisionChecker& checker, double max_step) const;
+  /// Whether every sample (at `max_step`) is collision-free on `checker`'s scene. With StateChecker::Spheres the
+  /// samples go through the sphere model first and the checker is asked only about those it flags: the same
+  /// answer (the spheres never call free what collides), in one batch instead of a narrow phase a sample.
+  bool valid(const CollisionChecker& checker, double max_step, StateChecker screen = StateChecker::Fcl) const;
 
  private:
   ToolLine(const RobotModel& model, const Pose& from, const Pose& to, const IkBranch& branch, const JointVector& q_from,
