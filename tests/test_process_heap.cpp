@@ -3,11 +3,13 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #if defined(__linux__) && defined(__GLIBC__)
+#include <sys/mman.h>
 #include <unistd.h>
 #endif
 
@@ -44,6 +46,25 @@ TEST(ProcessHeap, ReservesTheHeapInOneStepAndServesLaterAllocationsFromIt) {
   EXPECT_EQ(r.advised % (std::size_t{2} << 20), 0u);
   EXPECT_GE(r.advised, kBytes - (std::size_t{4} << 20));  // all but the partial 2 MiB pages at its ends
   EXPECT_LT(r.skipped, std::size_t{4} << 20);  // the old free top (small here) and the stretch to a huge page
+  // The heap grown before (by this test program's start) is resident, where the kernel can populate.
+  const long page = sysconf(_SC_PAGESIZE);
+  void* probe = mmap(nullptr, static_cast<std::size_t>(page), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(probe, MAP_FAILED);
+#if defined(MADV_POPULATE_WRITE)
+  const bool can_populate = madvise(probe, static_cast<std::size_t>(page), MADV_POPULATE_WRITE) == 0;
+#else
+  const bool can_populate = false;
+#endif
+  munmap(probe, static_cast<std::size_t>(page));
+  if (can_populate) {
+    ASSERT_GT(r.populated, 0u);
+    const std::size_t pages = r.populated / static_cast<std::size_t>(page);
+    const std::unique_ptr<unsigned char[]> resident(new unsigned char[pages]);
+    ASSERT_EQ(mincore(const_cast<void*>(r.populated_start), r.populated, resident.get()), 0);
+    std::size_t missing = 0;
+    for (std::size_t k = 0; k < pages; ++k) missing += (resident[k] & 1) == 0;
+    EXPECT_EQ(missing, 0u) << "of " << pages << " pages";
+  }
   // 16 MiB in pieces of 64 KiB to 1 MiB (above glibc's default mmap threshold, 128 KiB): all from the reserved
   // heap, so the break does not move, and the memory is usable.
   const void* const brk_before = sbrk(0);

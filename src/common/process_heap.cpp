@@ -26,7 +26,8 @@ HeapReservation reserveHugePageHeap(std::size_t bytes) {
   const int size = static_cast<int>(pad);
   if (mallopt(M_MMAP_THRESHOLD, size) != 1 || mallopt(M_TOP_PAD, size) != 1 || mallopt(M_TRIM_THRESHOLD, 2 * size) != 1)
     return r;
-  const std::size_t top = mallinfo2().keepcost;
+  const struct mallinfo2 info = mallinfo2();  // before any thread: the main arena's alone
+  const std::size_t top = info.keepcost;
   if (top >= pad) return r;
   auto* const before = static_cast<char*>(sbrk(0));
   void* const p = std::malloc(top + 64);
@@ -44,6 +45,18 @@ HeapReservation reserveHugePageHeap(std::size_t bytes) {
   if (lo - free_top > 4 * sizeof(std::size_t)) r.skipped = lo - free_top - 4 * sizeof(std::size_t);
   if (r.skipped > 0 && std::malloc(r.skipped) == nullptr) r.skipped = 0;
   r.reserved = mallinfo2().keepcost;
+#if defined(MADV_POPULATE_WRITE)
+  // The heap the program's start-up grew holds free chunks whose pages were never touched, and the run's first
+  // allocations reuse them, page by page (about 150 faults on seed-5's solve): they are faulted in here, in one
+  // call. A kernel without MADV_POPULATE_WRITE (before Linux 5.14) refuses it, and they fault as before.
+  const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t start = (reinterpret_cast<std::uintptr_t>(before) - info.arena) & ~(page - 1);
+  const std::uintptr_t end = free_top & ~(page - 1);
+  if (info.arena > 0 && end > start && madvise(reinterpret_cast<void*>(start), end - start, MADV_POPULATE_WRITE) == 0) {
+    r.populated_start = reinterpret_cast<const void*>(start);
+    r.populated = end - start;
+  }
+#endif
 #else
   (void)bytes;
 #endif
