@@ -10,10 +10,10 @@ struct HeapReservation {
   std::size_t reserved = 0;  ///< bytes free at the top of the heap after it (at least the request)
   std::size_t advised = 0;   ///< bytes of the heap's new part offered to the kernel for transparent huge pages
   std::size_t skipped = 0;   ///< bytes below the first huge page set aside, untouched, so the run starts above it
-  /// The heap grown before it (from `populated_start` on, `populated` bytes), faulted in at once
-  /// (MADV_POPULATE_WRITE): later allocations reuse its free chunks, whose pages were never touched.
+  /// Where the heap grown before it starts: from here, `populated` bytes were faulted in at once
+  /// (MADV_POPULATE_WRITE), since later allocations reuse its free chunks, whose pages were never touched.
   const void* populated_start = nullptr;
-  std::size_t populated = 0;
+  std::size_t populated = 0;  ///< bytes faulted in from `populated_start` (0: none, or the kernel cannot)
 };
 
 /// \brief Grows the heap by `bytes` (rounded up to 2 MiB) at once and asks the kernel to back it with transparent
