@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -85,6 +86,43 @@ TEST(ProcessHeap, ReservesTheHeapInOneStepAndServesLaterAllocationsFromIt) {
   EXPECT_GE(reinterpret_cast<std::uintptr_t>(sbrk(0)), reinterpret_cast<std::uintptr_t>(brk_before));
 #endif
 }
+
+#if defined(__linux__) && defined(__GLIBC__)
+// The first 2 MiB of a new thread's arena resident once it has called adviseThreadArena(), after a reserve (in a
+// child process of its own: the reserve changes the process's heap for good).
+bool threadArenaResident() {
+  if (reserveHugePageHeap(std::size_t{8} << 20).reserved == 0) return true;  // nothing reserved: nothing to check
+  bool resident = true;
+  std::thread t([&] {
+    adviseThreadArena();
+    void* const p = std::malloc(64);
+    constexpr std::uintptr_t kHeapMax = std::uintptr_t{64} << 20, kHuge = std::uintptr_t{2} << 20;
+    const auto heap = reinterpret_cast<std::uintptr_t>(p) & ~(kHeapMax - 1);
+    const std::size_t pages = kHuge / static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    const std::unique_ptr<unsigned char[]> in(new unsigned char[pages]);
+    if (mincore(reinterpret_cast<void*>(heap), kHuge, in.get()) != 0) resident = false;
+    for (std::size_t k = 0; resident && k < pages; ++k) resident = (in[k] & 1) != 0;
+    std::free(p);
+  });
+  t.join();
+  return resident;
+}
+
+TEST(ProcessHeap, AWorkerThreadsArenaStartsResident) {
+  if (!kGlibcAllocator) GTEST_SKIP() << "not glibc's allocator";
+  const long page = sysconf(_SC_PAGESIZE);
+  void* probe = mmap(nullptr, static_cast<std::size_t>(page), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(probe, MAP_FAILED);
+#if defined(MADV_POPULATE_WRITE)
+  const bool can_populate = madvise(probe, static_cast<std::size_t>(page), MADV_POPULATE_WRITE) == 0;
+#else
+  const bool can_populate = false;
+#endif
+  munmap(probe, static_cast<std::size_t>(page));
+  if (!can_populate) GTEST_SKIP() << "this kernel cannot populate";
+  EXPECT_EXIT(std::exit(threadArenaResident() ? 0 : 1), ::testing::ExitedWithCode(0), "");
+}
+#endif
 
 }  // namespace
 }  // namespace puma_blocks

@@ -1,5 +1,6 @@
 #include "puma_blocks/common/process_heap.h"
 
+#include <atomic>
 #include <cstdint>
 #include <cstdlib>
 
@@ -10,6 +11,10 @@
 #endif
 
 namespace puma_blocks {
+
+namespace {
+std::atomic<bool> huge_pages_wanted{false};
+}  // namespace
 
 HeapReservation reserveHugePageHeap(std::size_t bytes) {
   HeapReservation r;
@@ -45,6 +50,7 @@ HeapReservation reserveHugePageHeap(std::size_t bytes) {
   if (lo - free_top > 4 * sizeof(std::size_t)) r.skipped = lo - free_top - 4 * sizeof(std::size_t);
   if (r.skipped > 0 && std::malloc(r.skipped) == nullptr) r.skipped = 0;
   r.reserved = mallinfo2().keepcost;
+  huge_pages_wanted = true;
 #if defined(MADV_POPULATE_WRITE)
   // The heap the program's start-up grew holds free chunks whose pages were never touched, and the run's first
   // allocations reuse them, page by page (about 150 faults on seed-5's solve): they are faulted in here, in one
@@ -61,6 +67,33 @@ HeapReservation reserveHugePageHeap(std::size_t bytes) {
   (void)bytes;
 #endif
   return r;
+}
+
+void adviseThreadArena() {
+#if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+  if (!huge_pages_wanted) return;
+  // glibc gives a thread its own arena on its first allocation: a heap in a mapping aligned to its largest size
+  // (64 MiB on 64-bit), grown by the top pad reserveHugePageHeap set, and faulted in 4 KiB pages like the main
+  // heap was. An allocation tells where it is.
+  constexpr std::uintptr_t kHeapMax = std::uintptr_t{64} << 20;
+  void* const p = std::malloc(1);
+  if (p == nullptr) return;
+  const auto at = reinterpret_cast<std::uintptr_t>(p);
+  std::free(p);
+  const auto brk_end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  const std::size_t main_heap = mallinfo2().arena;  // every arena's, so at least the main heap's
+  if (at < brk_end && at + main_heap >= brk_end) return;  // in the main heap: advised already
+  const std::uintptr_t heap = at & ~(kHeapMax - 1);
+  madvise(reinterpret_cast<void*>(heap), kHeapMax, MADV_HUGEPAGE);
+#if defined(MADV_POPULATE_WRITE)
+  // Its first 2 MiB hold the arena's own header, touched already in 4 KiB pages, so no huge page comes there:
+  // they are faulted in now, while the new thread has nothing else to do.
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t from = at & ~(page - 1);
+  madvise(reinterpret_cast<void*>(from), heap + kHuge - from, MADV_POPULATE_WRITE);
+#endif
+#endif
 }
 
 }  // namespace puma_blocks

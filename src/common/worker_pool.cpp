@@ -1,5 +1,7 @@
 #include "puma_blocks/common/worker_pool.h"
 
+#include "puma_blocks/common/process_heap.h"
+
 namespace puma_blocks {
 
 WorkerPool& WorkerPool::shared() {
@@ -52,6 +54,7 @@ std::size_t WorkerPool::size() const {
 }
 
 void WorkerPool::loop(Worker& w) {
+  adviseThreadArena();
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     w.wake.wait(lock, [&] { return stop_ || w.task != nullptr; });

@@ -23,4 +23,9 @@ struct HeapReservation {
 /// early in main, before threads.
 HeapReservation reserveHugePageHeap(std::size_t bytes);
 
+/// \brief After reserveHugePageHeap() did its work: offers the calling thread's own malloc arena (glibc gives each
+/// of the first threads one) to the kernel for transparent huge pages. Does nothing otherwise, or for a thread on
+/// the main arena. Called by the worker pool's threads as they start.
+void adviseThreadArena();
+
 }  // namespace puma_blocks
