@@ -27,6 +27,22 @@ constexpr bool kGlibcAllocator = true;
 constexpr bool kGlibcAllocator = false;
 #endif
 
+#if defined(__linux__) && defined(__GLIBC__)
+// Whether madvise(MADV_POPULATE_WRITE) works here (Linux 5.14 and later).
+bool kernelCanPopulate() {
+  const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  void* probe = mmap(nullptr, page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (probe == MAP_FAILED) return false;
+#if defined(MADV_POPULATE_WRITE)
+  const bool can = madvise(probe, page, MADV_POPULATE_WRITE) == 0;
+#else
+  const bool can = false;
+#endif
+  munmap(probe, page);
+  return can;
+}
+#endif
+
 TEST(ProcessHeap, RefusesAReserveAboveItsLimit) {
   const HeapReservation r = reserveHugePageHeap(std::size_t{1} << 40);
   EXPECT_EQ(r.reserved, 0u);
@@ -49,14 +65,7 @@ TEST(ProcessHeap, ReservesTheHeapInOneStepAndServesLaterAllocationsFromIt) {
   EXPECT_LT(r.skipped, std::size_t{4} << 20);  // the old free top (small here) and the stretch to a huge page
   // The heap grown before (by this test program's start) is resident, where the kernel can populate.
   const long page = sysconf(_SC_PAGESIZE);
-  void* probe = mmap(nullptr, static_cast<std::size_t>(page), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  ASSERT_NE(probe, MAP_FAILED);
-#if defined(MADV_POPULATE_WRITE)
-  const bool can_populate = madvise(probe, static_cast<std::size_t>(page), MADV_POPULATE_WRITE) == 0;
-#else
-  const bool can_populate = false;
-#endif
-  munmap(probe, static_cast<std::size_t>(page));
+  const bool can_populate = kernelCanPopulate();
   if (can_populate) {
     ASSERT_GT(r.populated, 0u);
     const std::size_t pages = r.populated / static_cast<std::size_t>(page);
@@ -110,16 +119,7 @@ bool threadArenaResident() {
 
 TEST(ProcessHeap, AWorkerThreadsArenaStartsResident) {
   if (!kGlibcAllocator) GTEST_SKIP() << "not glibc's allocator";
-  const long page = sysconf(_SC_PAGESIZE);
-  void* probe = mmap(nullptr, static_cast<std::size_t>(page), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  ASSERT_NE(probe, MAP_FAILED);
-#if defined(MADV_POPULATE_WRITE)
-  const bool can_populate = madvise(probe, static_cast<std::size_t>(page), MADV_POPULATE_WRITE) == 0;
-#else
-  const bool can_populate = false;
-#endif
-  munmap(probe, static_cast<std::size_t>(page));
-  if (!can_populate) GTEST_SKIP() << "this kernel cannot populate";
+  if (!kernelCanPopulate()) GTEST_SKIP() << "this kernel cannot populate";
   EXPECT_EXIT(std::exit(threadArenaResident() ? 0 : 1), ::testing::ExitedWithCode(0), "");
 }
 #endif
