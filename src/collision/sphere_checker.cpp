@@ -397,6 +397,13 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
   // Coordinates rounded to float are off by about 1e-7 m here; the bounds take 1e-5 m more to be safe.
   constexpr double kRounding = 1e-5;
 
+  // Room for what the model holds, known from the checker (the spheres: at most kMaxSpheresPerShape a shape).
+  m.links.reserve(c.frame_count);
+  m.objects.reserve(c.fixed_world.size());
+  m.shapes.reserve(c.moving.size());
+  m.spheres.reserve(c.moving.size() * collision_detail::kMaxSpheresPerShape);
+  m.groups.reserve(c.moving.size() * (collision_detail::kMaxSpheresPerShape + kGroupSize - 1) / kGroupSize);
+  m.self.reserve(c.self_pairs.size());
   for (std::size_t i = 0; i < c.frame_count; ++i) {
     const Link& l = robot.links()[i];
     SphereLink s;

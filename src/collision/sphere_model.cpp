@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <utility>
+#include <vector>
 
 namespace puma_blocks::collision_detail {
 
@@ -34,9 +37,8 @@ void grid(const Eigen::Vector3d& half, const std::array<int, 3>& n, double xy_ra
       }
 }
 
-}  // namespace
-
-std::vector<CoverSphere> sphereCover(const Primitive& p) {
+// The cover itself (sphereCover keeps what this computes).
+std::vector<CoverSphere> computeSphereCover(const Primitive& p) {
   std::vector<CoverSphere> out;
   const auto all = [](const Eigen::Vector3d&, const Eigen::Vector3d&) { return true; };
   const double inf = std::numeric_limits<double>::infinity();
@@ -93,6 +95,34 @@ std::vector<CoverSphere> sphereCover(const Primitive& p) {
       break;
   }
   return out;
+}
+
+// The covers computed so far, by primitive. At most kMaxCachedCovers: a scene has a few dozen distinct shapes.
+struct CoverCache {
+  std::mutex mutex;
+  std::vector<std::pair<Primitive, std::vector<CoverSphere>>> covers;
+};
+constexpr std::size_t kMaxCachedCovers = 256;
+
+}  // namespace
+
+std::vector<CoverSphere> sphereCover(const Primitive& p) {
+  // A solve builds some fifty sphere models (a motion's planner, a grasp's straight lines) of the same dozen
+  // shapes, and a cover took 2,600 instructions: each is computed once for the process.
+  static CoverCache cache;
+  const auto same = [&](const std::pair<Primitive, std::vector<CoverSphere>>& e) {
+    return e.first.type == p.type && e.first.size == p.size;
+  };
+  {
+    const std::lock_guard<std::mutex> lock(cache.mutex);
+    const auto it = std::find_if(cache.covers.begin(), cache.covers.end(), same);
+    if (it != cache.covers.end()) return it->second;
+  }
+  std::vector<CoverSphere> cover = computeSphereCover(p);
+  const std::lock_guard<std::mutex> lock(cache.mutex);
+  if (cache.covers.size() < kMaxCachedCovers && std::none_of(cache.covers.begin(), cache.covers.end(), same))
+    cache.covers.emplace_back(p, cover);
+  return cover;
 }
 
 double coverBound(const std::vector<CoverSphere>& cover) {
