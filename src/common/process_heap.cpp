@@ -90,8 +90,9 @@ void adviseThreadArena() {
   // they are faulted in now, while the new thread has nothing else to do.
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
   const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  // (An arena another thread left, which this one may be given, is used already: nothing to do there.)
   const std::uintptr_t from = at & ~(page - 1);
-  madvise(reinterpret_cast<void*>(from), heap + kHuge - from, MADV_POPULATE_WRITE);
+  if (from < heap + kHuge) madvise(reinterpret_cast<void*>(from), heap + kHuge - from, MADV_POPULATE_WRITE);
 #endif
 #endif
 }
