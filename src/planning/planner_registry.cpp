@@ -40,6 +40,7 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/planning/joint_nearest_neighbors.h"
 #include "puma_blocks/planning/ompl_logging.h"
 
 namespace og = ompl::geometric;
@@ -55,6 +56,23 @@ template <typename P>
 Factory make() {
   return [](const ob::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
 }
+
+// OMPL's RRTConnect with its two trees in JointNearestNeighbors rather than GNAT, on the arm's joint space: the
+// same planner and the same nearest motions, found by a flat scan (a tenth of a plan's time went to GNAT's
+// queries through std::function and the virtual distance). On any other space it keeps OMPL's default.
+class FlatRRTConnect : public og::RRTConnect {
+ public:
+  using og::RRTConnect::RRTConnect;
+
+  void setup() override {
+    const ob::StateSpacePtr& space = si_->getStateSpace();
+    if (!tStart_ && space->getType() == ob::STATE_SPACE_REAL_VECTOR && space->getDimension() == kDof) {
+      tStart_ = std::make_shared<JointNearestNeighbors<Motion*>>();
+      tGoal_ = std::make_shared<JointNearestNeighbors<Motion*>>();
+    }
+    og::RRTConnect::setup();
+  }
+};
 
 // BIT* is k-nearest by default, and its setup() renames a k-nearest "BITstar" to "kBITstar" with a warning on
 // every run; naming it so from the start gives the same planner without the noise.
@@ -77,7 +95,7 @@ const std::map<std::string, Factory>& factories() {
       {"pdst", make<og::PDST>()},           {"prm", make<og::PRM>()},
       {"prmstar", make<og::PRMstar>()},     {"projest", make<og::ProjEST>()},
       {"rlrt", make<og::RLRT>()},           {"rrt", make<og::RRT>()},
-      {"rrtconnect", make<og::RRTConnect>()},
+      {"rrtconnect", make<FlatRRTConnect>()},
       {"rrtsharp", make<og::RRTsharp>()},   {"rrtstar", make<og::RRTstar>()},
       {"rrtxstatic", make<og::RRTXstatic>()},
       {"sbl", make<og::SBL>()},             {"sorrtstar", make<og::SORRTstar>()},
