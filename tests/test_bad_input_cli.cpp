@@ -108,6 +108,24 @@ TEST(BadInputCli, AnUnknownCheckerExitsTwoOnEveryCommandThatPlans) {
   }
 }
 
+TEST(BadInputCli, PlanMarginOutOfRangeOrTooLargeForTheStartExitsTwo) {
+  const std::string plan = "plan scenarios/seed-4-one-stack.yaml --from 0 0 0 0 0 0 --to 0.1 0 0 0 0 0";
+  for (const std::string margin : {"-0.001", "nan", "inf"}) {
+    const CliRun run = runCli(plan + " --margin " + margin, "bad_input_plan_margin");
+    EXPECT_EQ(run.code, 2) << margin << ": " << run.err;
+    EXPECT_NE(run.err.find("--margin: expected a distance >= 0 in metres"), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty()) << margin;
+  }
+  // Half a metre round every object takes the arm's start in: the error says the margin did it.
+  const CliRun wide = runCli(plan + " --margin 0.5", "bad_input_plan_margin");
+  EXPECT_EQ(wide.code, 2) << wide.err;
+  EXPECT_NE(wide.err.find("start configuration in collision"), std::string::npos) << wide.err;
+  EXPECT_NE(wide.err.find("within the 500 mm margin; --margin 0 tests the shapes as they are"), std::string::npos)
+      << wide.err;
+  const CliRun bare = runCli(plan + " --margin 0", "bad_input_plan_margin");
+  EXPECT_EQ(bare.code, 0) << bare.err;
+}
+
 TEST(BadInputCli, UnwritableOutputsExitTwoNamingThePath) {
   // A regular file where a folder is needed, and a folder under it, cannot be created whoever runs the test.
   const std::string blocker = writeTemp("not-a-folder", "x");

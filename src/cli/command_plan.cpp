@@ -1,5 +1,6 @@
 // puma-blocks plan: one collision-free joint-space motion on a scenario's scene, with any OMPL planner.
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -53,6 +54,9 @@ int runPlan(const std::vector<std::string>& args) {
       ("no-simplify", "keep the planner's raw path (no shortcutting)")
       ("attempts", po::value<int>(), "planner runs, each simplified, the shortest path kept (default 1)")
       ("checker", po::value<std::string>()->default_value("spheres"), kCheckerHelp)
+      ("margin", po::value<double>()->default_value(PlanOptions{}.max_step / 2.0),
+       "clearance kept from the obstacles, the table and the blocks, m; at least half the motion resolution "
+       "(0.0025) makes the checks every 5 mm prove the whole motion free (0: the shapes as they are)")
       ("json", "print the result as JSON")
       ("scenario", po::value<std::string>(), "scenario file");
   po::positional_options_description positional;
@@ -61,7 +65,7 @@ int runPlan(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "plan",
                      "SCENARIO --from Q1..Q6 --to Q1..Q6 [--deg] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--no-simplify] [--json]",
+                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--margin M] [--no-simplify] [--json]",
                      "Plans one collision-free motion on the scenario's scene (blocks where the file puts them).\n"
                      "Exit 0 solved, 1 not solved in time, 2 bad input.\nPlanners: " + joinedPlannerNames(),
                      options);
@@ -74,11 +78,18 @@ int runPlan(const std::vector<std::string>& args) {
   requireWithinLimits(*scene.robot, from, "--from");
   requireWithinLimits(*scene.robot, to, "--to");
   const PlanOptions plan = planOptionsFrom(vm, scene);
+  CollisionOptions margin;
+  margin.padding = vm["margin"].as<double>();
+  if (!(std::isfinite(margin.padding) && margin.padding >= 0.0))
+    throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(margin.padding));
   auto checker = std::make_shared<const CollisionChecker>(scene.robot, scene.scenario, WorldState::initial(scene.scenario),
-                                                          scene.self_collision);
+                                                          scene.self_collision, margin);
   const PlanResult result = planMotion(checker, from, to, plan);
   if (result.status == PlanResult::Status::InvalidStart || result.status == PlanResult::Status::InvalidGoal) {
-    std::cerr << "puma-blocks plan: error: " << result.message << "\n";
+    std::cerr << "puma-blocks plan: error: " << result.message;
+    if (margin.padding > 0.0 && result.message.find("joint limits") == std::string::npos)
+      std::cerr << " (within the " << margin.padding * 1e3 << " mm margin; --margin 0 tests the shapes as they are)";
+    std::cerr << "\n";
     return kExitBadInput;
   }
   if (vm.count("json")) {
