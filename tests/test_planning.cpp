@@ -132,8 +132,8 @@ TEST(MotionPlanner, SameSeedSamePath) {
 // Statistical, over fixed seeds: RRTConnect solves the across-the-wall query every time within 1 s, and every
 // returned path stays valid when re-checked at 0.5 mm (10x finer than the planner's 5 mm).
 // The planner checks states max_step apart, so a corner can graze an edge between two checked states: with the
-// scene as it is, 2 of 200 across-the-wall paths touch the shelf over about 1.4 mm of a 5 mm step (seeds 44 and
-// 177 here). Padding the world by half a step closes that gap: every point of the arm is within half a step of
+// scene as it is, 2 of 200 across-the-wall paths (seeds 166 and 200) touch the shelf between two of their states,
+// and a path simplified with other seeds touched it over 1.4 mm of a 5 mm step. Padding the world by half a step closes that gap: every point of the arm is within half a step of
 // where it was at one of the two states, so free states with that padding make a free motion. Planned so, every
 // path must pass FCL at a tenth of the step on the scene as it is.
 TEST(MotionPlanner, RrtConnectSolvesAcrossTheWallForFiftySeedsAndPathsSurviveAFinerCheck) {

@@ -3,6 +3,7 @@
 #include <functional>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/RandomNumbers.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/est/ProjEST.h>
@@ -69,6 +70,10 @@ class FlatRRTConnect : public og::RRTConnect {
     if (!tStart_ && space->getType() == ob::STATE_SPACE_REAL_VECTOR && space->getDimension() == kDof) {
       tStart_ = std::make_shared<JointNearestNeighbors<Motion*>>();
       tGoal_ = std::make_shared<JointNearestNeighbors<Motion*>>();
+      // OMPL's GNAT trees each drew a seed from OMPL's global sequence for their pivots. The flat trees draw
+      // the same two, so that the generators made after the planner (the path simplifier's) get the seeds they
+      // had: a seed plans, simplifies and times what it did with GNAT.
+      for (int tree = 0; tree < 2; ++tree) ompl::RNG{};
     }
     og::RRTConnect::setup();
   }

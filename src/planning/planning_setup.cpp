@@ -80,10 +80,6 @@ PlanningSetup makePlanningSetup(std::shared_ptr<const CollisionChecker> checker,
   setPlannerParams(*setup.planner, options.params);
   setup.simple->setPlanner(setup.planner);
   setup.simple->setup();  // sets the planner up on the problem
-  // The simplifier's random shortcuts get a seed of their own: otherwise they would depend on how many
-  // generators the planner made before it (each of OMPL's GNAT trees draws one for its pivots; the flat trees
-  // of JointNearestNeighbors none).
-  ompl::RNG::setSeed(deriveSeed(options.seed, 5));
   setup.simple->getPathSimplifier() = std::make_shared<og::PathSimplifier>(si, setup.simple->getGoal());
   return setup;
 }
