@@ -46,6 +46,7 @@ struct SphereObject {
   float half[3] = {0, 0, 0};
   float padding = 0.0f;
   float rounding = 0.0f;  // a sphere: a point (half 0) rounded by its radius
+  bool robot = false;     // a shape of the arm no joint moves (the pedestal), standing in for its self pairs
 };
 
 struct Sphere {
@@ -399,7 +400,7 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
 
   // Room for what the model holds, known from the checker (the spheres: at most kMaxSpheresPerShape a shape).
   m.links.reserve(c.frame_count);
-  m.objects.reserve(c.fixed_world.size());
+  m.objects.reserve(c.fixed_world.size() + c.moving.size());  // the world, and the arm's fixed shapes
   m.shapes.reserve(c.moving.size());
   m.spheres.reserve(c.moving.size() * collision_detail::kMaxSpheresPerShape);
   m.groups.reserve(c.moving.size() * (collision_detail::kMaxSpheresPerShape + kGroupSize - 1) / kGroupSize);
@@ -444,6 +445,33 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
     o.padding = static_cast<float>(w.padding + kMargin);
     m.objects.push_back(o);
   }
+
+  // A shape of the arm no joint moves (the pedestal) stands where the world does: its self pairs are tested as
+  // world pairs, the moving shape's spheres against it exactly, where it is an axis-aligned box, an upright
+  // cylinder or a sphere in the world frame. A self pair tests both shapes' spheres, the world pair one side's,
+  // at a fraction of the cost: the pedestal's pairs were over half of the self tests of a free state.
+  std::vector<int> fixed_object(c.moving.size(), -1);  // the object standing for moving[i], if any
+  for (std::size_t i = 0; i < c.moving.size(); ++i) {
+    const MovingShape& ms = c.moving[i];
+    const Link& l = robot.links()[static_cast<std::size_t>(ms.frame)];
+    if (!ms.fixed || l.parent >= 0 || l.joint >= 0) continue;
+    const Pose pose = c.base * l.joint_origin * ms.origin;
+    const bool sphere = ms.primitive.type == Geometry::Type::Sphere;
+    const bool cylinder = ms.primitive.type == Geometry::Type::Cylinder;
+    const bool aligned = sphere || pose.linear().isIdentity(1e-9) ||
+                         (cylinder && std::abs(std::abs(pose.linear()(2, 2)) - 1.0) <= 1e-9);
+    if (!aligned) continue;
+    SphereObject o;
+    o.cylinder = cylinder;
+    o.robot = true;
+    storeVector(pose.translation(), o.centre);
+    if (sphere) o.rounding = static_cast<float>(ms.primitive.size.x());
+    else storeVector(halfExtent(ms.primitive), o.half);
+    o.padding = static_cast<float>(c.self_padding + kMargin);
+    fixed_object[i] = static_cast<int>(m.objects.size());
+    m.objects.push_back(o);
+  }
+  const auto standsFor = [&](const ShapePair& p) { return fixed_object[p.a] >= 0 || fixed_object[p.b] >= 0; };
 
   std::size_t pair = 0;
   for (std::size_t i = 0; i < c.moving.size(); ++i) {
@@ -504,6 +532,10 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
     s.turned = ms.origin_turned;
     storeMatrix(ms.origin.linear(), s.rotation);
     s.world_begin = static_cast<std::uint32_t>(m.world.size());
+    for (const ShapePair& p : c.self_pairs) {  // first: the blocks, clustered, must come last
+      if (p.a == i && fixed_object[p.b] >= 0) m.world.push_back(static_cast<std::uint16_t>(fixed_object[p.b]));
+      if (p.b == i && fixed_object[p.a] >= 0) m.world.push_back(static_cast<std::uint16_t>(fixed_object[p.a]));
+    }
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     for (; pair < c.world_pairs.size() && c.world_pairs[pair].a == i; ++pair) {
       const std::uint16_t k = c.world_pairs[pair].b;
@@ -530,6 +562,7 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
       if (m.objects[m.world[k]].clustered && !m.objects[m.world[k + 1]].clustered)
         throw std::logic_error("SphereChecker: the blocks must be the last world objects of each shape");
   for (const ShapePair& p : c.self_pairs) {
+    if (standsFor(p)) continue;
     SelfPair s;
     const bool a_spheres = m.shapes[p.a].bound <= m.shapes[p.b].bound;
     s.spheres = a_spheres ? p.a : p.b;
@@ -579,7 +612,7 @@ SphereChecker SphereChecker::inflated(double delta) const {
   // Rounded up, so that the float paddings grow by no less than delta.
   const float d = std::nextafter(static_cast<float>(delta), std::numeric_limits<float>::infinity());
   m.inflation += d;
-  for (SphereObject& o : m.objects) o.padding += d;
+  for (SphereObject& o : m.objects) o.padding += o.robot ? 2.0f * d : d;  // the pedestal grows as the arm does
   for (SphereShape& s : m.shapes)
     for (float& h : s.cluster.half) h += d;
   for (SelfPair& p : m.self) {
