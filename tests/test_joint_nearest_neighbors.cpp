@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -112,6 +114,31 @@ TEST(JointNearestNeighbors, AnElementIsItsOwnNearest) {
     t.add(added.back());
   }
   for (Motion* m : added) EXPECT_EQ(t.flat.nearest(m), m);
+}
+
+// The AVX2 scan (where the CPU has it) and the plain one give the same index, ties included: blocks holding
+// repeated elements, where the smallest index at the least distance must win.
+TEST(JointNearestNeighbors, TheVectorScanAndThePlainScanGiveTheSameIndex) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  std::uniform_int_distribution<int> pick(0, 9);
+  constexpr std::size_t kBlock = nearest_detail::kBlock;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const std::size_t n = 1 + static_cast<std::size_t>(trial % 70);
+    const std::size_t blocks = (n + kBlock - 1) / kBlock;
+    std::vector<double> c(blocks * kDof * kBlock, std::numeric_limits<double>::infinity());
+    std::array<double, kDof> repeated{};
+    for (double& v : repeated) v = u(rng);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool copy = pick(rng) < 3;  // about a third of the elements alike
+      for (std::size_t j = 0; j < kDof; ++j) c[(i / kBlock) * kDof * kBlock + j * kBlock + i % kBlock] = copy ? repeated[j] : u(rng);
+    }
+    std::array<double, kDof> q{};
+    for (double& v : q) v = pick(rng) < 2 ? repeated[&v - q.data()] : u(rng);
+    const std::size_t plain = nearest_detail::nearestInBlocksPlain(c.data(), blocks, q.data());
+    ASSERT_LT(plain, n);
+    ASSERT_EQ(nearest_detail::nearestInBlocks(c.data(), blocks, q.data()), plain) << "trial " << trial;
+  }
 }
 
 }  // namespace

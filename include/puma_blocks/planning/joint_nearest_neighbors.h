@@ -1,7 +1,6 @@
 #pragma once
 // Exact nearest neighbours in the arm's joint space by a flat scan over coordinates kept beside the elements.
 
-#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -13,6 +12,17 @@
 #include "puma_blocks/common/types.h"
 
 namespace puma_blocks {
+
+namespace nearest_detail {
+/// Elements a block of JointNearestNeighbors' coordinates holds.
+constexpr std::size_t kBlock = 8;
+/// The index of the element nearest q among `blocks` blocks (coordinate j of element i at
+/// [(i / kBlock) * kDof * kBlock + j * kBlock + i % kBlock]; an unused lane +infinity): the smallest index of those
+/// at the least squared distance, summed in joint order as RealVectorStateSpace::distance sums. AVX2 where the
+/// CPU has it; nearestInBlocksPlain gives the same index on any.
+std::size_t nearestInBlocks(const double* coordinates, std::size_t blocks, const double* q);
+std::size_t nearestInBlocksPlain(const double* coordinates, std::size_t blocks, const double* q);
+}  // namespace nearest_detail
 
 /// \brief OMPL's linear nearest-neighbour structure with a fast nearest(): the elements' joint coordinates are
 /// copied, as they are added, into blocks of kBlock elements a coordinate, and a query scans them with the
@@ -34,7 +44,7 @@ class JointNearestNeighbors : public ompl::NearestNeighborsLinear<T> {
   using Base = ompl::NearestNeighborsLinear<T>;
 
  public:
-  static constexpr std::size_t kBlock = 8;
+  static constexpr std::size_t kBlock = nearest_detail::kBlock;
 
   void clear() override {
     Base::clear();
@@ -60,26 +70,7 @@ class JointNearestNeighbors : public ompl::NearestNeighborsLinear<T> {
   T nearest(const T& data) const override {
     const std::size_t n = this->data_.size();
     if (n == 0) throw ompl::Exception("No elements found in nearest neighbors data structure");
-    const double* q = values(data);
-    double best = std::numeric_limits<double>::infinity();
-    std::size_t at = 0;
-    for (std::size_t begin = 0; begin < n; begin += kBlock) {
-      const double* block = coordinates_.data() + begin * kDof;
-      double d2[kBlock] = {};
-      // The lanes of a block are independent: this loop is vectorised, each lane's sum in joint order.
-      for (std::size_t j = 0; j < kDof; ++j)
-        for (std::size_t l = 0; l < kBlock; ++l) {
-          const double diff = block[j * kBlock + l] - q[j];
-          d2[l] += diff * diff;
-        }
-      const std::size_t lanes = std::min(kBlock, n - begin);
-      for (std::size_t l = 0; l < lanes; ++l)
-        if (d2[l] < best) {
-          best = d2[l];
-          at = begin + l;
-        }
-    }
-    return this->data_[at];
+    return this->data_[nearest_detail::nearestInBlocks(coordinates_.data(), (n + kBlock - 1) / kBlock, values(data))];
   }
 
  private:
@@ -87,10 +78,11 @@ class JointNearestNeighbors : public ompl::NearestNeighborsLinear<T> {
     return x->state->template as<ompl::base::RealVectorStateSpace::StateType>()->values;
   }
 
-  // Element i (the next after those placed) has its coordinate j at [(i / kBlock) * kDof * kBlock + j * kBlock + i % kBlock]; a new block starts
-  // zeroed (its unused lanes are computed and never read).
+  // Element i (the next after those placed) has its coordinate j at [(i / kBlock) * kDof * kBlock + j * kBlock +
+  // i % kBlock]. A new block starts at +infinity: its unused lanes are infinitely far and never nearest.
   void place(const T& x, std::size_t i) {
-    if (i % kBlock == 0) coordinates_.resize(coordinates_.size() + kDof * kBlock, 0.0);
+    if (i % kBlock == 0)
+      coordinates_.resize(coordinates_.size() + kDof * kBlock, std::numeric_limits<double>::infinity());
     double* block = coordinates_.data() + (i / kBlock) * kDof * kBlock;
     const double* v = values(x);
     for (std::size_t j = 0; j < kDof; ++j) block[j * kBlock + i % kBlock] = v[j];
