@@ -119,6 +119,38 @@ TEST(PathShortening, ScreeningViaPointsWithTheSpheresFindsTheSamePath) {
   EXPECT_GE(found, 25) << "too few seeds found a via-point path to compare";
 }
 
+// The candidates checked side by side on the process's worker threads: the same path as on one thread, screened or
+// not, with the first valid candidate found by whichever thread (also run under TSan: suite Concurrency).
+TEST(Concurrency, ViaPointSearchFindsTheSamePathOnAnyNumberOfThreads) {
+  int found = 0;
+  for (double padding : {0.0, 0.005}) {
+    const auto checker = seedScene(padding);
+    PlanOptions o;
+    o.checker = StateChecker::Spheres;
+    const JointVector from = testing_support::aboveBlocks(), to = testing_support::aboveDestination();
+    const PlanningSetup setup = makePlanningSetup(checker, from, to, o, SetupDescription::Brief);
+    for (std::uint64_t seed = 1; seed <= 8; ++seed)
+      for (const bool screen : {false, true}) {
+        ViaPointOptions one;
+        one.samples_per_spread = 360;
+        one.seed = seed;
+        if (screen) one.screen = setup.motion.get();
+        const auto expected = viaPointPath(*setup.simple->getSpaceInformation(), from, to, one);
+        found += expected.has_value();
+        for (const unsigned threads : {2u, 4u, 0u}) {
+          ViaPointOptions many = one;
+          many.threads = threads;
+          const auto got = viaPointPath(*setup.simple->getSpaceInformation(), from, to, many);
+          ASSERT_EQ(got.has_value(), expected.has_value()) << "seed " << seed << ", " << threads << " threads";
+          if (got) {
+            EXPECT_EQ(*got, *expected) << "seed " << seed << ", " << threads << " threads";
+          }
+        }
+      }
+  }
+  EXPECT_GE(found, 20) << "too few seeds found a via-point path to compare";
+}
+
 // Each joint's travel along a path, summed over its edges.
 JointVector jointTravel(const std::vector<JointVector>& path) {
   JointVector travel{};

@@ -168,7 +168,8 @@ int runSolve(const std::vector<std::string>& args) {
       ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
       ("threads", po::value<long>()->default_value(0),
        "threads for the final re-check and the clearances, and with two or more the motions timed while the next "
-       "are planned (0: one a core, at most 4); the output is the same with any")
+       "are planned and the via-point candidates checked side by side (0: one a core, at most 4); the output is the "
+       "same with any")
       ("out", po::value<std::string>(), "write DIR/solution.json and DIR/trajectory.csv")
       ("html", po::value<std::string>(), "write a self-contained 3D view of the solution (HTML) to this file")
       ("quiet", "print only the summary")

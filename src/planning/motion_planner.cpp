@@ -130,6 +130,7 @@ PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, cons
     via.seed = deriveSeed(options.seed, 4);
     via.time_limit = options.time_limit;
     via.screen = setup.motion.get();
+    via.threads = options.threads;
     const Clock::time_point t0 = Clock::now();
     std::optional<std::vector<JointVector>> path = viaPointPath(*setup.simple->getSpaceInformation(), from, to, via);
     result.planning_time += secondsSince(t0);

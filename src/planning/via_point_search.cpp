@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -9,6 +10,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "puma_blocks/common/joint_distance.h"
+#include "puma_blocks/common/parallel_for.h"
 #include "puma_blocks/planning/joint_space.h"
 
 namespace ob = ompl::base;
@@ -52,6 +54,61 @@ void certainAhead(const ArmMotionValidator& screen, const std::vector<Candidate>
   screen.spheres()->certainBatch(probes.data(), n, certain.data());
 }
 
+// Candidates a parallelFor index takes: four of certainAhead's batches. Chunks start at multiples of kAhead, so
+// the batches hold the candidates they hold on one thread.
+constexpr std::size_t kChunk = 4 * kAhead;
+static_assert(kChunk % kAhead == 0);
+
+// The OMPL states a chunk checks its candidates' motions with: the ends, and up to two via points.
+struct ChunkStates {
+  const ob::SpaceInformation& si;
+  ob::State* a;
+  ob::State* b;
+  ob::State* vias[2];
+  explicit ChunkStates(const ob::SpaceInformation& space)
+      : si(space), a(si.allocState()), b(si.allocState()), vias{si.allocState(), si.allocState()} {}
+  ~ChunkStates() {
+    for (ob::State* s : {a, b, vias[0], vias[1]}) si.freeState(s);
+  }
+  ChunkStates(const ChunkStates&) = delete;
+  ChunkStates& operator=(const ChunkStates&) = delete;
+};
+
+// Whether candidate c's path from -> vias -> to is valid: screened first where a sphere model is at hand (most
+// candidates collide: one sphere batch over their via points and motions, FCL asked only about what it flags,
+// rejects them sooner than their own checks), then its via points and motions through si.
+bool candidateValid(const ob::SpaceInformation& si, const JointVector& from, const JointVector& to,
+                    const Candidate& c, const ArmMotionValidator* screen, bool screened, ChunkStates& states) {
+  if (screened) {
+    std::array<JointVector, 4> polyline{from};
+    std::size_t count = 1;
+    for (std::size_t i = 0; i < c.count; ++i) polyline[count++] = c.vias[i];
+    polyline[count++] = to;
+    if (!screen->screenPolyline(polyline.data(), count)) return false;
+  }
+  // The path's states: from, the vias, to. Edges are checked most-likely-to-fail first: the one between the
+  // two via points (it passes the obstacle) or, with one via point, the longer; a valid edge costs the most.
+  fromJointVector(from, states.a);
+  fromJointVector(to, states.b);
+  std::array<ob::State*, 4> path{states.a};
+  for (std::size_t i = 0; i < c.count; ++i) {
+    fromJointVector(c.vias[i], states.vias[i]);
+    if (!screened && !si.isValid(states.vias[i])) return false;  // screened via points are known valid
+    path[i + 1] = states.vias[i];
+  }
+  path[c.count + 1] = states.b;
+  std::array<std::size_t, 3> order{};  // edge k joins path[k] and path[k + 1]
+  if (c.count == 2) {
+    order = {1, 0, 2};
+  } else {
+    const bool first_longer = jointDistance(from, c.vias[0]) > jointDistance(c.vias[0], to);
+    order = first_longer ? std::array<std::size_t, 3>{0, 1} : std::array<std::size_t, 3>{1, 0};
+  }
+  for (std::size_t e = 0; e < c.count + 1; ++e)
+    if (!si.checkMotion(path[order[e]], path[order[e] + 1])) return false;
+  return true;
+}
+
 }  // namespace
 
 std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation& si, const JointVector& from,
@@ -59,12 +116,6 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
   const auto& bounds = si.getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
   std::mt19937_64 rng(options.seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  ob::State* a = si.allocState();
-  ob::State* b = si.allocState();
-  ob::State* v = si.allocState();
-  ob::State* w = si.allocState();
-  fromJointVector(from, a);
-  fromJointVector(to, b);
   std::optional<std::vector<JointVector>> found;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                               std::chrono::duration<double>(options.time_limit));
@@ -103,59 +154,39 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
     }
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const Candidate& x, const Candidate& y) { return x.length < y.length; });
+    // Chunks of candidates side by side; a chunk stops at its first valid candidate, or where one earlier in the
+    // order is known valid. The first valid candidate is the path, whichever thread found it first.
     const bool screened = options.screen != nullptr && options.screen->spheres() != nullptr;
-    std::array<bool, kAhead> certain{};
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      const Candidate& c = candidates[i];
-      if (std::chrono::steady_clock::now() > deadline) break;
-      // Most candidates pass through an obstacle, and most of those with one state of them deep in it: one
-      // sphere batch over one such state of each of the next kAhead candidates rejects them without a screen of
-      // their own. That state is one the screen and the motion checks would find colliding too, so the same
-      // candidate is kept.
-      if (screened && i % kAhead == 0) certainAhead(*options.screen, candidates, i, certain);
-      if (screened && certain[i % kAhead]) continue;
-      // Most candidates collide: one sphere batch over their via points and motions (FCL asked only about what it
-      // flags) rejects them sooner than the via points' and motions' own checks.
-      if (screened) {
-        std::array<JointVector, 4> polyline{from};
-        std::size_t count = 1;
-        for (std::size_t i = 0; i < c.count; ++i) polyline[count++] = c.vias[i];
-        polyline[count++] = to;
-        if (!options.screen->screenPolyline(polyline.data(), count)) continue;
-      }
-      // The path's states: from, the vias, to. Edges are checked most-likely-to-fail first: the one between the
-      // two via points (it passes the obstacle) or, with one via point, the longer; a valid edge costs the most.
-      std::array<ob::State*, 4> states{a};
-      ob::State* vias[2] = {v, w};
-      bool valid = true;
-      for (std::size_t i = 0; valid && i < c.count; ++i) {
-        fromJointVector(c.vias[i], vias[i]);
-        valid = screened || si.isValid(vias[i]);  // screened via points are known valid
-        states[i + 1] = vias[i];
-      }
-      states[c.count + 1] = b;
-      if (!valid) continue;
-      std::array<std::size_t, 3> order{};  // edge k joins states[k] and states[k + 1]
-      if (c.count == 2) {
-        order = {1, 0, 2};
-      } else {
-        const bool first_longer = jointDistance(from, c.vias[0]) > jointDistance(c.vias[0], to);
-        order = first_longer ? std::array<std::size_t, 3>{0, 1} : std::array<std::size_t, 3>{1, 0};
-      }
-      for (std::size_t e = 0; valid && e < c.count + 1; ++e) valid = si.checkMotion(states[order[e]], states[order[e] + 1]);
-      if (valid) {
-        found = std::vector<JointVector>{from};
-        found->insert(found->end(), c.vias.begin(), c.vias.begin() + static_cast<std::ptrdiff_t>(c.count));
-        found->push_back(to);
+    std::atomic<std::size_t> first_valid{candidates.size()};
+    const std::size_t chunks = (candidates.size() + kChunk - 1) / kChunk;
+    parallelFor(chunks, options.threads, [&](std::size_t chunk) {
+      const std::size_t begin = chunk * kChunk, end = std::min(begin + kChunk, candidates.size());
+      if (begin >= first_valid.load(std::memory_order_acquire)) return;
+      ChunkStates states(si);
+      std::array<bool, kAhead> certain{};
+      for (std::size_t i = begin; i < end && i < first_valid.load(std::memory_order_acquire); ++i) {
+        if (std::chrono::steady_clock::now() > deadline) break;
+        // Most candidates pass through an obstacle, and most of those with one state of them deep in it: one
+        // sphere batch over one such state of each of the next kAhead candidates rejects them without a screen
+        // of their own. That state is one the screen and the motion checks would find colliding too, so the same
+        // candidate is kept.
+        if (screened && (i - begin) % kAhead == 0) certainAhead(*options.screen, candidates, i, certain);
+        if (screened && certain[(i - begin) % kAhead]) continue;
+        if (!candidateValid(si, from, to, candidates[i], options.screen, screened, states)) continue;
+        std::size_t known = first_valid.load(std::memory_order_acquire);
+        while (i < known && !first_valid.compare_exchange_weak(known, i, std::memory_order_acq_rel)) {
+        }
         break;
       }
+    });
+    if (const std::size_t i = first_valid.load(); i < candidates.size()) {
+      const Candidate& c = candidates[i];
+      found = std::vector<JointVector>{from};
+      found->insert(found->end(), c.vias.begin(), c.vias.begin() + static_cast<std::ptrdiff_t>(c.count));
+      found->push_back(to);
     }
     if (found) break;
   }
-  si.freeState(a);
-  si.freeState(b);
-  si.freeState(v);
-  si.freeState(w);
   return found;
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "puma_blocks/common/parallel_for.h"
 #include "puma_blocks/planning/seed_sequence.h"
 #include "puma_blocks/task/grasp_candidates.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
@@ -39,6 +40,15 @@ constexpr double kStraightChord = 0.01;
 
 /// Spacing (m of tool travel) of the samples of the straight zone that the zoned lower bound reads.
 constexpr double kZoneSample = 0.005;
+
+// Threads for a transfer's via-point candidates: those a solve has beyond the two that plan and time side by side
+// (BackgroundTiming). On two cores the search stays on the planning thread: a helper there only took the timing
+// thread's core, and the planning of seed-5 went from 8.9 to 10.0 ms (benchmarks/README.md); alone, two threads
+// search 1.5 times as fast.
+unsigned viaPointThreads(const TaskOptions& options) {
+  const unsigned threads = options.threads == 0 ? defaultThreads() : options.threads;
+  return threads > 2 ? threads - 1 : 1;
+}
 
 std::shared_ptr<const CollisionChecker> makeChecker(const TaskContext& c, const WorldState& world,
                                                     double padding = 0.0, const std::vector<int>& near_blocks = {},
@@ -400,7 +410,8 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   plan.interpolate = false;
   plan.direct_first = !context.options->planner_only;
   plan.partial_shortcuts = kTransferPartialShortcuts;
-  plan.via_points = context.options->planner_only ? 0 : kTransferViaPoints;  // the timing and the re-check work on the waypoints and the timed trajectory
+  plan.via_points = context.options->planner_only ? 0 : kTransferViaPoints;
+  plan.threads = viaPointThreads(*context.options);  // the timing and the re-check work on the waypoints and the timed trajectory
   // The planner checks states max_step of motion apart, so between two of them a point comes at most
   // max_step / 2 closer to anything than it is at the nearer one: planned with that padding, the path is free
   // on the unpadded scene everywhere in between (the final re-check's scene, m.checker).

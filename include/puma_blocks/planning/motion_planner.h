@@ -49,6 +49,9 @@ struct PlanOptions {
   /// drawing this many candidates per spread; used instead of the planner when found. 0: straight to the planner.
   int via_points = 0;
   StateChecker checker = StateChecker::Fcl;  ///< how the planner's states are checked
+  /// Threads the via-point search may use (ViaPointOptions::threads; 0: one a core). The path is the same with
+  /// any number.
+  unsigned threads = 1;
 };
 
 /// \brief The one place a scenario's planner settings (planner, parameters, time limit per motion, seed) become

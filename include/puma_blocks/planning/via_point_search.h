@@ -26,6 +26,9 @@ struct ViaPointOptions {
   /// si's motion validator, when it has a sphere model: each candidate is then screened before its motions are
   /// checked (viaPointPath). Null: no screening.
   const ArmMotionValidator* screen = nullptr;
+  /// Threads that check a spread's candidates side by side, 32 at a time (parallelFor; 0: one a core). The path
+  /// is the same with any number: the first valid candidate in the order of length, whichever thread found it.
+  unsigned threads = 1;
 };
 
 /// \brief The shortest path through one or two via points whose straight motions are valid (si's motion

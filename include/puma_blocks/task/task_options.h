@@ -100,7 +100,8 @@ struct TaskOptions {
   double task_time_limit = 10.0;
   /// Threads for the final re-check and the clearance measurements, which take each motion on its own (0: one a
   /// core, at most kMaxThreads); with two or more, the motions are also timed on a thread of their own while the
-  /// next are planned (BackgroundTiming). The answers, and so the trajectory, are the same with any number.
+  /// next are planned (BackgroundTiming), and a transfer's via-point candidates are checked side by side
+  /// (PlanOptions::threads). The answers, and so the trajectory, are the same with any number.
   unsigned threads = 0;
   /// Called with one line of progress per move (may be empty).
   std::function<void(const std::string&)> progress;
