@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "../model/fast_math.h"
 #include "checker_impl.h"
 #include "joint_angle_table.h"
+#include "revolution_sweep.h"
 #include "sphere_model.h"
 
 namespace puma_blocks {
@@ -358,6 +360,30 @@ void storeVector(const Eigen::Vector3d& v, float* out) {
   for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(v[i]);
 }
 
+// The sweep of shape ms's bounding ball (radius `bound` about its centre) where only the first joint moves it,
+// about a vertical axis from a fixed root (the Puma's trunk); nullopt for any other shape.
+std::optional<collision_detail::RevolutionSweep> trunkSweep(const std::vector<Link>& links, const Pose& base,
+                                                           const MovingShape& ms, float bound) {
+  const Link& l = links[static_cast<std::size_t>(ms.frame)];
+  if (l.joint < 0 || l.parent < 0) return std::nullopt;
+  const Link& root = links[static_cast<std::size_t>(l.parent)];
+  if (root.parent >= 0 || root.joint >= 0) return std::nullopt;
+  const Pose joint = base * root.joint_origin * l.joint_origin;  // the joint's frame at angle 0, world
+  const Eigen::Vector3d axis = l.axis.normalized();
+  const Eigen::Vector3d world_axis = joint.linear() * axis;
+  if (std::abs(std::abs(world_axis.z()) - 1.0) > 1e-9) return std::nullopt;
+  const Eigen::Vector3d centre = ms.origin.translation();  // turns with the joint, in its frame
+  const double along = centre.dot(axis);
+  const Eigen::Vector3d on_axis = joint * Eigen::Vector3d(along * axis);
+  collision_detail::RevolutionSweep s;
+  s.axis_x = on_axis.x();
+  s.axis_y = on_axis.y();
+  s.z = on_axis.z();
+  s.rho = (centre - along * axis).norm();
+  s.radius = bound;
+  return s;
+}
+
 }  // namespace sphere_detail
 
 using namespace sphere_detail;
@@ -537,11 +563,16 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
       if (p.b == i && fixed_object[p.a] >= 0) m.world.push_back(static_cast<std::uint16_t>(fixed_object[p.a]));
     }
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    const std::optional<collision_detail::RevolutionSweep> sweep = trunkSweep(robot.links(), c.base, ms, s.bound);
     for (; pair < c.world_pairs.size() && c.world_pairs[pair].a == i; ++pair) {
       const std::uint16_t k = c.world_pairs[pair].b;
+      const WorldShape& w = c.fixed_world[k];
+      // A pair the shape cannot reach at any angle of its one joint: no sphere of it could ever touch the object.
+      if (sweep && collision_detail::sweepApart(*sweep, m.objects[k].cylinder, (c.base * w.pose).translation(),
+                                                halfExtent(w.primitive), w.padding + kMargin + kRounding))
+        continue;
       m.world.push_back(k);
       if (!m.objects[k].clustered) continue;
-      const WorldShape& w = c.fixed_world[k];
       const Eigen::Vector3d centre = (c.base * w.pose).translation();
       const Eigen::Vector3d half = halfExtent(w.primitive) + Eigen::Vector3d::Constant(w.padding + kMargin + kRounding);
       lo = lo.cwiseMin(centre - half);
