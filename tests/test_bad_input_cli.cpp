@@ -88,7 +88,9 @@ TEST(BadInputCli, MotionOptionsOutOfRangeExitTwoNamingTheOption) {
       {"--sample-period 5", "--sample-period"}, {"--attempts 0", "--attempts"},
       {"--threads -1", "--threads: expected a whole number from 0 to 64, got -1"}, {"--threads 65", "--threads"},
       {"--arm-search -1", "--arm-search: expected a number of solves from 0 to 100000, got -1"},
-      {"--arm-search many", "--arm-search"}};
+      {"--arm-search many", "--arm-search"},
+      {"--polish -5", "--polish: expected a number of timings from 0 to 100000, got -5"},
+      {"--polish 1e9", "--polish"}};
   for (const auto& [arguments, option] : cases) {
     const CliRun solve = runCli("solve scenarios/seed-4-one-stack.yaml --quiet " + arguments, "bad_input_motion");
     EXPECT_EQ(solve.code, 2) << arguments << ": " << solve.err;

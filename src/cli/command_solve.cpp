@@ -83,6 +83,9 @@ void printSummary(const TaskResult& r, const TaskOptions& o) {
     std::printf("arm search: %d solves, %d arm change%s kept, motion %.2f s -> %.2f s (%+.1f %%)\n", r.arm_search.solves,
                 r.arm_search.changes, r.arm_search.changes == 1 ? "" : "s", r.arm_search.initial_duration_s,
                 r.duration_s, 100.0 * (r.duration_s / r.arm_search.initial_duration_s - 1.0));
+  if (o.polish > 0)
+    std::printf("polish: %d transfer%s changed, %.2f s taken off their spans, in %.1f ms\n", r.polish.changed,
+                r.polish.changed == 1 ? "" : "s", r.polish.saved_s, r.polish.time_s * 1e3);
   std::printf("planning time %.1f ms (grasps %.1f ms)\n", r.timing.planning_s * 1e3, r.timing.grasps_s * 1e3);
   std::printf("wall time %.1f ms: strategy %.2f, grasps %.1f (scenes %.1f, IK %.1f, straight segments %.1f), "
               "planning %.1f, timing %.1f, re-check %.1f (%llu bounds, %llu states, %d blends reduced)\n",
@@ -164,6 +167,9 @@ int runSolve(const std::vector<std::string>& args) {
       ("arm-search", po::value<int>()->default_value(0),
        "after solving, spend up to N more solves changing the arm (shoulder, elbow) of a pick or a place, "
        "keeping each change that shortens the motion (200 is enough for the shipped scenes); 0: none")
+      ("polish", po::value<int>()->default_value(0),
+       "timings each transfer may spend moving its vertices to where the blended motion is fastest (400: seed-5 "
+       "3 % faster for about 0.2 s more); 0: none")
       ("strict-margin", "a move that cannot keep the margin fails (default: it keeps half, then none, and says so)")
       ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
       ("threads", po::value<long>()->default_value(0),
@@ -180,7 +186,7 @@ int runSolve(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "solve",
                      "SCENARIO [--strategy optimal|seed|table|seed-rule] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--task-time-limit S] [--top-down-only] [--planner-only] [--compare-arms] [--arm-search N] [--timing blend|stop] [--max-deviation R] [--margin M] "
+                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--task-time-limit S] [--top-down-only] [--planner-only] [--compare-arms] [--arm-search N] [--polish N] [--timing blend|stop] [--max-deviation R] [--margin M] "
                      "[--strict-margin] [--sample-period S] "
                      "[--out DIR] [--html FILE.html] [--quiet]",
                      "Builds the scenario's goal tower: decides the moves, plans every motion, times the trajectory and\n"
@@ -207,6 +213,9 @@ int runSolve(const std::vector<std::string>& args) {
   task.arm_search = vm["arm-search"].as<int>();
   if (task.arm_search < 0 || task.arm_search > 100000)
     throw UsageError("--arm-search: expected a number of solves from 0 to 100000, got " + std::to_string(task.arm_search));
+  task.polish = vm["polish"].as<int>();
+  if (task.polish < 0 || task.polish > 100000)
+    throw UsageError("--polish: expected a number of timings from 0 to 100000, got " + std::to_string(task.polish));
   if (!(std::isfinite(task.margin) && task.margin >= 0.0))
     throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));
   const long threads = vm["threads"].as<long>();

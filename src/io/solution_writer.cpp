@@ -132,6 +132,11 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
     j["attempts"] = attempts;
   }
   if (!r.strategy_rule.empty()) j["strategy_rule"] = r.strategy_rule;
+  if (options.polish > 0)
+    j["polish"] = {{"evaluations", options.polish},
+                   {"transfers_changed", r.polish.changed},
+                   {"saved_s", r.polish.saved_s},
+                   {"time_s", r.polish.time_s}};
   if (r.arm_search.solves > 0)
     j["arm_search"] = {{"solves", r.arm_search.solves},
                        {"changes", r.arm_search.changes},

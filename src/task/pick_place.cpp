@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "puma_blocks/common/parallel_for.h"
+#include "puma_blocks/planning/planning_setup.h"
 #include "puma_blocks/planning/seed_sequence.h"
 #include "puma_blocks/task/grasp_candidates.h"
+#include "puma_blocks/task/time_polish.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
 
 namespace puma_blocks {
@@ -393,6 +395,62 @@ ObjectId supportOf(const Scenario& scenario, const WorldState& world, int block)
   return ObjectId{ObjectId::Kind::Table, 0};
 }
 
+namespace {
+
+std::vector<PathSegment> transferSegments(const std::vector<JointVector>& waypoints, MotionKind kind, int move,
+                                          const TaskOptions& options) {
+  std::vector<PathSegment> segments = polylineSegments(waypoints, toString(kind), move);
+  // Blended, a transfer runs on into the tool line that follows it; only the return home ends at rest.
+  if (options.timing.blend && kind != MotionKind::Home) segments.back().rest_at_end = false;
+  return segments;
+}
+
+// The chord of a tool line that a transfer is timed with: the last of the line it starts from, the first of the
+// one it runs into. One chord carries the speed the transfer starts or ends with; the whole line would only make
+// every timing of the polish dearer for the same path (seed-5, polished a joint at a time with 1,000 timings a
+// transfer: 64.10 s of motion with one chord, 64.16 s with the whole lines).
+std::vector<PathSegment> firstChord(const PlannedMotion& line) {
+  return line.segments.empty() ? std::vector<PathSegment>{} : std::vector<PathSegment>{line.segments.front()};
+}
+
+std::vector<PathSegment> lastChord(const PlannedMotion& line) {
+  return line.segments.empty() ? std::vector<PathSegment>{} : std::vector<PathSegment>{line.segments.back()};
+}
+
+// The two transfers of a planned move polished side by side: each times its own span, so the answers do not
+// depend on the threads.
+void polishTransfers(const TaskContext& c, MovePlan& plan) {
+  if (c.options->polish <= 0 || plan.motions.size() != 6) return;
+  const Clock::time_point t0 = Clock::now();
+  parallelFor(2, c.options->threads, [&](std::size_t k) {
+    if (k == 0) polishTransfer(c, plan.motions[0], {}, firstChord(plan.motions[1]));
+    else polishTransfer(c, plan.motions[3], lastChord(plan.motions[2]), firstChord(plan.motions[4]));
+  });
+  plan.planning_s += secondsSince(t0);
+}
+
+}  // namespace
+
+void polishTransfer(const TaskContext& c, PlannedMotion& m, const std::vector<PathSegment>& before,
+                    const std::vector<PathSegment>& after) {
+  if (c.options->polish <= 0 || m.waypoints.size() < 3 || !m.planning_checker) return;
+  const Clock::time_point t0 = Clock::now();
+  // The path is checked on the scene it was planned on, padded as the planner padded it.
+  const PlanningSetup setup = makePlanningSetup(m.planning_checker, m.waypoints.front(), m.waypoints.back(),
+                                                c.options->plan);
+  TimePolishOptions options;
+  options.evaluations = c.options->polish;
+  m.record.polish_saved_s = polishForTime(*setup.simple->getSpaceInformation(), m.waypoints, before, after,
+                                          c.options->limits, c.options->timing, options);
+  if (m.record.polish_saved_s > 0.0) {
+    const int move = m.segments.empty() ? -1 : m.segments.front().move;
+    m.segments = transferSegments(m.waypoints, m.record.kind, move, *c.options);
+    m.record.path_length = pathLength(m.waypoints);
+  }
+  m.record.polish_time_s = secondsSince(t0);
+  m.record.planning_time_s += m.record.polish_time_s;
+}
+
 PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const JointVector& q,
                            const JointVector& goal, MotionKind kind, int move, bool& ok,
                            const std::vector<int>& grasp_zone) {
@@ -415,9 +473,9 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   // The planner checks states max_step of motion apart, so between two of them a point comes at most
   // max_step / 2 closer to anything than it is at the nearer one: planned with that padding, the path is free
   // on the unpadded scene everywhere in between (the final re-check's scene, m.checker).
-  const PlanResult r = planMotion(
-      makeChecker(context, world, transferPadding(context), grasp_zone, 0.5 * plan.max_step,
-                  0.5 * plan.max_step), q, goal, plan);
+  m.planning_checker = makeChecker(context, world, transferPadding(context), grasp_zone, 0.5 * plan.max_step,
+                                   0.5 * plan.max_step);
+  const PlanResult r = planMotion(m.planning_checker, q, goal, plan);
   ok = r.solved();
   m.record.kind = kind;
   m.record.planner = plan.planner;
@@ -431,10 +489,8 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   if (!ok && context.margin > 0.0)
     m.record.message += " (keeping a " + formatMillimetres(context.margin) + " margin)";
   if (ok) {
-    m.segments = polylineSegments(r.waypoints, toString(kind), move);
-    // Blended, a transfer runs on into the tool line that follows it; only the return home ends at rest.
-    if (context.options->timing.blend && kind != MotionKind::Home) m.segments.back().rest_at_end = false;
     m.waypoints = r.waypoints;
+    m.segments = transferSegments(m.waypoints, kind, move, *context.options);
   }
   return m;
 }
@@ -539,6 +595,7 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
                       std::move(best.carry),
                       toolMotion(c.robot, best.place->lines.in, lower_scene, MotionKind::Lower, move.index, *c.options),
                       toolMotion(c.robot, best.place->lines.out, retreat_scene, MotionKind::Retreat, move.index, *c.options)};
+      polishTransfers(c, plan);
       plan.arms = {GraspSearch::armOf(best.pick->grasp), GraspSearch::armOf(best.place->grasp)};
       plan.q_end = best.place->lines.departure();
       plan.grasp = kind;

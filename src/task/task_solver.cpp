@@ -225,6 +225,9 @@ void TaskRun::record(int move_index, std::vector<PlannedMotion> motions) {
       const std::string name = move_index < 0 ? kind : "move" + std::to_string(move_index + 1) + "-" + kind;
       result_.transfers.push_back(MotionQuery{name, m.waypoints.front(), m.waypoints.back(), m.checker->world()});
     }
+    result_.polish.changed += m.record.polish_saved_s > 0.0;
+    result_.polish.saved_s += m.record.polish_saved_s;
+    result_.polish.time_s += m.record.polish_time_s;
     if (background_timing_) background_timing_->add(m.segments);
     motions_.push_back(std::move(m));
     motion_move_.push_back(move_index);
@@ -401,6 +404,12 @@ TaskResult TaskRun::run() {
       result_.timing.planning_s += home.record.planning_time_s;
       result_.home_margin = margin;
       if (home_ok || options_.strict_margin || options_.margin == 0.0) break;
+    }
+    if (home_ok && !motions_.empty() && !motions_.back().segments.empty()) {
+      // The way home starts from the last retreat's top, moving: it is timed with that line's last chord.
+      const std::vector<PathSegment>& retreat = motions_.back().segments;
+      polishTransfer(context_, home, {retreat.back()}, {});
+      result_.timing.planning_s += home.record.polish_time_s;
     }
     context_.margin = options_.margin;
     if (home_ok) {

@@ -51,6 +51,8 @@ struct PlannedMotion {
   /// Transfers: the same scene without the margin and without the blocks in the grasp zone, on which clearances
   /// are measured (null for tool lines, measured on `checker`).
   std::shared_ptr<const CollisionChecker> clearance_checker;
+  /// Transfers: the padded scene the path was planned on, on which the polish (TaskOptions::polish) checks it.
+  std::shared_ptr<const CollisionChecker> planning_checker;
   std::vector<JointVector> waypoints;  ///< the path's vertices (a tool line: its two ends)
   /// Tool lines: the straight zone (TaskOptions::straight_height) by the grasp or release, as configurations from
   /// the grasp outward, for the zoned lower bound (zonedRestToRestBound). Empty for transfers.
@@ -93,5 +95,11 @@ MovePlan planPickPlace(TaskContext& context, const WorldState& world, const Join
 PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const JointVector& q,
                            const JointVector& goal, MotionKind kind, int move, bool& ok,
                            const std::vector<int>& grasp_zone);
+
+/// \brief With TaskOptions::polish, moves a planned transfer's vertices to where its blended timing, between the
+/// tool-line chords `before` and `after`, is shortest (polishForTime, on the padded scene it was planned on), and
+/// remakes its segments. A path without interior vertices is left as it is.
+void polishTransfer(const TaskContext& context, PlannedMotion& motion, const std::vector<PathSegment>& before,
+                    const std::vector<PathSegment>& after);
 
 }  // namespace puma_blocks

@@ -108,6 +108,13 @@ struct TaskResult {
   /// result is that one's and its extra moves (beyond lower_bound) are what the geometry forced.
   std::vector<TaskAttempt> attempts;
   ArmSearchReport arm_search;  ///< solves 0: no arm search ran
+  /// \brief What the polish did (TaskOptions::polish, polishTransfer).
+  struct PolishReport {
+    int changed = 0;       ///< transfers whose path it changed
+    double saved_s = 0.0;  ///< s it took off their spans as it timed them (the trajectory's duration is what counts)
+    double time_s = 0.0;   ///< s it took, summed over the transfers
+  };
+  PolishReport polish;  ///< all zero without the polish
   TaskTiming timing;  ///< of the try kept; total_s is the whole solve, every try included
 };
 

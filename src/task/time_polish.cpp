@@ -1,0 +1,164 @@
+#include "puma_blocks/task/time_polish.h"
+
+#include <algorithm>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "puma_blocks/planning/joint_space.h"
+
+namespace ob = ompl::base;
+
+namespace puma_blocks {
+namespace {
+
+// The span a transfer belongs to when it is timed: the tool-line chords before and after it, and its own polyline.
+class Span {
+ public:
+  Span(const std::vector<PathSegment>& before, const std::vector<PathSegment>& after, const KinematicLimits& limits,
+       const TimingOptions& timing)
+      : before_(before), after_(after), limits_(limits), timing_(timing) {
+    timing_.dt = 1.0;  // only the duration and the blends are read: a coarse sampling saves most of the time
+  }
+
+  // The blended duration of the span with `path` in the middle; keeps the timing for blendsFree().
+  double duration(const std::vector<JointVector>& path) {
+    segments_.assign(before_.begin(), before_.end());
+    std::vector<PathSegment> middle = polylineSegments(path);
+    if (!after_.empty()) middle.back().rest_at_end = false;
+    segments_.insert(segments_.end(), middle.begin(), middle.end());
+    segments_.insert(segments_.end(), after_.begin(), after_.end());
+    timed_ = timeParameterize(segments_, limits_, timing_);
+    return timed_.duration();
+  }
+
+  // Whether the blend arc that rounds the corner at `vertex` in the last timing (none at an end without a tool
+  // line beyond it) is an invalid motion on si. The polyline's edges are checked by the caller; the arcs leave them
+  // by up to the blend's deviation, and where one clips an obstacle the final re-check rounds it less, giving back
+  // time the polish counted as gained.
+  bool arcClipped(const ob::SpaceInformation& si, std::size_t vertex, ob::State* a, ob::State* b) const {
+    // An arc within 0.1 rad of its corner is a few tenths of a radian long: 32 chords leave it by far less than
+    // the padding the transfers are planned with.
+    constexpr int kChords = 32;
+    const int corner = static_cast<int>(before_.size() + vertex) - 1;  // the segment that ends at the vertex
+    for (const Trajectory::Blend& blend : timed_.blends) {
+      if (blend.segment != corner) continue;
+      fromJointVector(timed_.at(blend.t0).q, a);
+      for (int k = 1; k <= kChords; ++k) {
+        fromJointVector(timed_.at(blend.t0 + (blend.t1 - blend.t0) * k / kChords).q, b);
+        if (!si.checkMotion(a, b)) return true;
+        si.copyState(a, b);
+      }
+    }
+    return false;
+  }
+
+ private:
+  const std::vector<PathSegment>& before_;
+  const std::vector<PathSegment>& after_;
+  const KinematicLimits& limits_;
+  TimingOptions timing_;
+  std::vector<PathSegment> segments_;
+  Trajectory timed_;
+};
+
+class StatePair {
+ public:
+  explicit StatePair(const ob::SpaceInformation& si) : si_(si), a(si.allocState()), b(si.allocState()) {}
+  ~StatePair() {
+    si_.freeState(a);
+    si_.freeState(b);
+  }
+  StatePair(const StatePair&) = delete;
+  StatePair& operator=(const StatePair&) = delete;
+  bool edgeValid(const JointVector& from, const JointVector& to) {
+    fromJointVector(from, a);
+    fromJointVector(to, b);
+    return si_.checkMotion(a, b);
+  }
+
+ private:
+  const ob::SpaceInformation& si_;
+
+ public:
+  ob::State* a;
+  ob::State* b;
+};
+
+}  // namespace
+
+double polishForTime(const ob::SpaceInformation& si, std::vector<JointVector>& path,
+                     const std::vector<PathSegment>& before, const std::vector<PathSegment>& after,
+                     const KinematicLimits& limits, const TimingOptions& timing, const TimePolishOptions& options) {
+  if (path.size() < 3 || options.evaluations <= 0) return 0.0;
+  const ob::RealVectorBounds& bounds = si.getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+  Span span(before, after, limits, timing);
+  StatePair states(si);
+  const double initial = span.duration(path);
+  double best = initial;
+
+  int evaluations = 0;
+  std::vector<JointVector> candidate;
+  // One try: vertex i moved by `delta`; kept when it shortens the span and everything it changed is valid.
+  auto tryMove = [&](std::size_t i, const JointVector& delta) {
+    candidate = path;
+    bool moved = false;
+    for (std::size_t j = 0; j < kDof; ++j) {
+      candidate[i][j] = std::clamp(candidate[i][j] + delta[j], bounds.low[j], bounds.high[j]);
+      moved = moved || candidate[i][j] != path[i][j];
+    }
+    if (!moved) return false;
+    ++evaluations;
+    const double t = span.duration(candidate);
+    if (!(t < best - options.min_gain)) return false;
+    if (!states.edgeValid(candidate[i - 1], candidate[i]) || !states.edgeValid(candidate[i], candidate[i + 1]))
+      return false;
+    // Moving vertex i changes the arcs at it and at its two neighbours. Each must be free, even one that clipped
+    // before: the time a clipping arc seems to gain is given back when the final re-check rounds it less (seed-5,
+    // 1,000 timings a transfer: 63.55 s so, 64.13 s letting clipped arcs stay clipped).
+    for (std::size_t v = i - 1; v <= i + 1; ++v)
+      if (span.arcClipped(si, v, states.a, states.b)) return false;
+    path.swap(candidate);
+    best = t;
+    return true;
+  };
+  // Each joint alone both ways, then the arm's three joints two at a time: those place the wrist, and together
+  // they move it along lines that neither takes alone (round the wall's end, a single joint's move collides where
+  // a pair's does not). Seed-5 with 1,000 timings a transfer: 64.05 s with single joints, 63.55 s with these pairs,
+  // 64.01 s with every pair of the six joints.
+  std::vector<JointVector> directions;
+  auto makeDirections = [&directions](double step) {
+    directions.clear();
+    for (std::size_t j = 0; j < kDof; ++j)
+      for (double sign : {1.0, -1.0}) {
+        JointVector d{};
+        d[j] = sign * step;
+        directions.push_back(d);
+      }
+    for (std::size_t j = 0; j < 3; ++j)
+      for (std::size_t k = j + 1; k < 3; ++k)
+        for (double sj : {1.0, -1.0})
+          for (double sk : {1.0, -1.0}) {
+            JointVector d{};
+            d[j] = sj * step;
+            d[k] = sk * step;
+            directions.push_back(d);
+          }
+  };
+  for (double step : options.steps) {
+    makeDirections(step);
+    bool improved = true;
+    while (improved && evaluations < options.evaluations) {
+      improved = false;
+      for (std::size_t i = 1; i + 1 < path.size(); ++i)
+        for (std::size_t d = 0; d < directions.size(); ++d) {
+          // A move that paid is repeated: the time falls along one direction for several steps.
+          bool kept = false;
+          while (evaluations < options.evaluations && tryMove(i, directions[d])) kept = improved = true;
+          if (kept && d % 2 == 0 && d < 2 * kDof) ++d;  // a single joint's opposite direction undoes it
+        }
+    }
+  }
+  return initial - best;
+}
+
+}  // namespace puma_blocks
