@@ -47,7 +47,7 @@ Polished planAndPolish(std::uint64_t seed, int evaluations) {
   const PlanningSetup setup = makePlanningSetup(padded, r.waypoints.front(), r.waypoints.back(), o);
   TimePolishOptions polish;
   polish.evaluations = evaluations;
-  p.saved = polishForTime(*setup.simple->getSpaceInformation(), p.after, {}, {}, limits(), taskTiming(), polish);
+  p.saved = polishForTime(*setup.simple->getSpaceInformation(), p.after, {}, {}, limits(), taskTiming(), polish).saved_s;
   return p;
 }
 
@@ -106,7 +106,9 @@ TEST(TimePolish, WithoutABudgetOrAnInteriorVertexNothingMoves) {
   std::vector<JointVector> straight{testing_support::aboveBlocks(), b};
   const PlanningSetup setup = makePlanningSetup(scene, straight.front(), straight.back(), PlanOptions{});
   const std::vector<JointVector> kept = straight;
-  EXPECT_EQ(polishForTime(*setup.simple->getSpaceInformation(), straight, {}, {}, limits(), taskTiming()), 0.0);
+  const TimePolishResult r = polishForTime(*setup.simple->getSpaceInformation(), straight, {}, {}, limits(), taskTiming());
+  EXPECT_EQ(r.saved_s, 0.0);
+  EXPECT_EQ(r.timings, 0);
   EXPECT_EQ(straight, kept);
 }
 
@@ -119,6 +121,8 @@ TEST(TimePolish, SeedFiveIsFasterPolishedAndSoundAsEverySolve) {
   ASSERT_TRUE(a.solved && b.solved) << a.failure << b.failure;
   EXPECT_EQ(a.polish.changed, 0);
   EXPECT_GT(b.polish.changed, 4);
+  EXPECT_GT(b.polish.timings, b.polish.changed);
+  EXPECT_LE(b.polish.timings, 400 * 17) << "more timings than 400 for each of the 17 transfers";
   EXPECT_LT(b.duration_s, a.duration_s - 1.0) << "the polish took less than a second off seed-5";
   EXPECT_EQ(b.moves.size(), a.moves.size());
   test::expectTowerBuilt(polished, b);

@@ -84,8 +84,9 @@ void printSummary(const TaskResult& r, const TaskOptions& o) {
                 r.arm_search.changes, r.arm_search.changes == 1 ? "" : "s", r.arm_search.initial_duration_s,
                 r.duration_s, 100.0 * (r.duration_s / r.arm_search.initial_duration_s - 1.0));
   if (o.polish > 0)
-    std::printf("polish: %d transfer%s changed, %.2f s taken off their spans, in %.1f ms\n", r.polish.changed,
-                r.polish.changed == 1 ? "" : "s", r.polish.saved_s, r.polish.time_s * 1e3);
+    std::printf("polish: %d transfer%s changed, %.2f s taken off their spans, %d timings in %.1f ms\n",
+                r.polish.changed, r.polish.changed == 1 ? "" : "s", r.polish.saved_s, r.polish.timings,
+                r.polish.time_s * 1e3);
   std::printf("planning time %.1f ms (grasps %.1f ms)\n", r.timing.planning_s * 1e3, r.timing.grasps_s * 1e3);
   std::printf("wall time %.1f ms: strategy %.2f, grasps %.1f (scenes %.1f, IK %.1f, straight segments %.1f), "
               "planning %.1f, timing %.1f, re-check %.1f (%llu bounds, %llu states, %d blends reduced)\n",

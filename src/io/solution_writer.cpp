@@ -136,6 +136,7 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
     j["polish"] = {{"evaluations", options.polish},
                    {"transfers_changed", r.polish.changed},
                    {"saved_s", r.polish.saved_s},
+                   {"timings", r.polish.timings},
                    {"time_s", r.polish.time_s}};
   if (r.arm_search.solves > 0)
     j["arm_search"] = {{"solves", r.arm_search.solves},

@@ -407,8 +407,8 @@ std::vector<PathSegment> transferSegments(const std::vector<JointVector>& waypoi
 
 // The chord of a tool line that a transfer is timed with: the last of the line it starts from, the first of the
 // one it runs into. One chord carries the speed the transfer starts or ends with; the whole line would only make
-// every timing of the polish dearer for the same path (seed-5, polished a joint at a time with 1,000 timings a
-// transfer: 64.10 s of motion with one chord, 64.16 s with the whole lines).
+// every timing of the polish dearer for the same path (seed-5, polished a joint at a time with 400 timings a
+// transfer: 64.10 s of motion with one chord, 64.16 s with the whole lines, 64.84 s with neither).
 std::vector<PathSegment> firstChord(const PlannedMotion& line) {
   return line.segments.empty() ? std::vector<PathSegment>{} : std::vector<PathSegment>{line.segments.front()};
 }
@@ -440,8 +440,10 @@ void polishTransfer(const TaskContext& c, PlannedMotion& m, const std::vector<Pa
                                                 c.options->plan);
   TimePolishOptions options;
   options.evaluations = c.options->polish;
-  m.record.polish_saved_s = polishForTime(*setup.simple->getSpaceInformation(), m.waypoints, before, after,
-                                          c.options->limits, c.options->timing, options);
+  const TimePolishResult polished = polishForTime(*setup.simple->getSpaceInformation(), m.waypoints, before, after,
+                                                  c.options->limits, c.options->timing, options);
+  m.record.polish_saved_s = polished.saved_s;
+  m.record.polish_timings = polished.timings;
   if (m.record.polish_saved_s > 0.0) {
     const int move = m.segments.empty() ? -1 : m.segments.front().move;
     m.segments = transferSegments(m.waypoints, m.record.kind, move, *c.options);

@@ -228,6 +228,7 @@ void TaskRun::record(int move_index, std::vector<PlannedMotion> motions) {
     result_.polish.changed += m.record.polish_saved_s > 0.0;
     result_.polish.saved_s += m.record.polish_saved_s;
     result_.polish.time_s += m.record.polish_time_s;
+    result_.polish.timings += m.record.polish_timings;
     if (background_timing_) background_timing_->add(m.segments);
     motions_.push_back(std::move(m));
     motion_move_.push_back(move_index);

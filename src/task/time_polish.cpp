@@ -86,10 +86,10 @@ class StatePair {
 
 }  // namespace
 
-double polishForTime(const ob::SpaceInformation& si, std::vector<JointVector>& path,
+TimePolishResult polishForTime(const ob::SpaceInformation& si, std::vector<JointVector>& path,
                      const std::vector<PathSegment>& before, const std::vector<PathSegment>& after,
                      const KinematicLimits& limits, const TimingOptions& timing, const TimePolishOptions& options) {
-  if (path.size() < 3 || options.evaluations <= 0) return 0.0;
+  if (path.size() < 3 || options.evaluations <= 0) return {};
   const ob::RealVectorBounds& bounds = si.getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
   Span span(before, after, limits, timing);
   StatePair states(si);
@@ -158,7 +158,7 @@ double polishForTime(const ob::SpaceInformation& si, std::vector<JointVector>& p
         }
     }
   }
-  return initial - best;
+  return {initial - best, evaluations};
 }
 
 }  // namespace puma_blocks

@@ -113,6 +113,7 @@ struct TaskResult {
     int changed = 0;       ///< transfers whose path it changed
     double saved_s = 0.0;  ///< s it took off their spans as it timed them (the trajectory's duration is what counts)
     double time_s = 0.0;   ///< s it took, summed over the transfers
+    int timings = 0;       ///< candidate paths it timed, summed over the transfers
   };
   PolishReport polish;  ///< all zero without the polish
   TaskTiming timing;  ///< of the try kept; total_s is the whole solve, every try included

@@ -21,13 +21,18 @@ struct TimePolishOptions {
   double min_gain = 1e-4;                             ///< s: a move must shorten the span by more than this
 };
 
+/// \brief What polishForTime() did.
+struct TimePolishResult {
+  double saved_s = 0.0;  ///< s taken off the span's duration (0: path unchanged)
+  int timings = 0;       ///< candidate paths timed
+};
+
 /// \brief Shortens the time of a transfer: a pattern search moves `path`'s interior vertices (first and last
-/// kept) one joint and one step at a time, and keeps each move that shortens the blended duration of the span
+/// kept) a step at a time, in one joint or in two of the first three, and keeps each move that shortens the blended duration of the span
 /// `before` + path + `after` (timeParameterize with `timing`; at rest at the span's two ends) and whose two edges
 /// and the blend arcs it changed are valid motions on `si`. `before` and `after` (linear segments, or empty) are
-/// what the transfer is timed with: the tool lines it runs on from and into. Returns the seconds saved (0: path
-/// unchanged). Deterministic.
-double polishForTime(const ompl::base::SpaceInformation& si, std::vector<JointVector>& path,
+/// what the transfer is timed with: the tool lines it runs on from and into. Deterministic.
+TimePolishResult polishForTime(const ompl::base::SpaceInformation& si, std::vector<JointVector>& path,
                      const std::vector<PathSegment>& before, const std::vector<PathSegment>& after,
                      const KinematicLimits& limits, const TimingOptions& timing,
                      const TimePolishOptions& options = TimePolishOptions{});
