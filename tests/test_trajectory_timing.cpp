@@ -326,6 +326,29 @@ TEST(TimeParameterize, ReusedRunsGiveTheFreshTimingToTheBit) {
   EXPECT_EQ(reuse.reused(), 1);
 }
 
+// The arcs' grid: the default is 0.04 rad of turn an interval; a grid four times coarser (the polish's screen)
+// times the same blended polyline within 1 %, and lines alone not at all differently.
+TEST(TimeParameterize, ACoarserArcGridTimesNearlyAlike) {
+  const KinematicLimits limits = pumaLimits();
+  const std::vector<PathSegment> segments =
+      polylineSegments({{0, 0, 0, 0, 0, 0}, {0.6, 0.4, -0.4, 0, 0.3, 0}, {0.3, 0.8, -0.9, 0.5, 0.6, 0.2},
+                        {-0.4, 0.6, -0.5, 0.2, 0.2, 0.5}});
+  TimingOptions fine;
+  fine.blend = true;
+  fine.max_deviation = 0.2;
+  TimingOptions explicit_default = fine, coarse = fine;
+  explicit_default.max_interval_turn = 0.04;
+  coarse.max_interval_turn = 0.16;
+  const Trajectory a = timeParameterize(segments, limits, fine);
+  ASSERT_FALSE(a.blends.empty());
+  EXPECT_EQ(a.duration(), timeParameterize(segments, limits, explicit_default).duration());
+  const double b = timeParameterize(segments, limits, coarse).duration();
+  EXPECT_NE(b, a.duration()) << "the grid is not used";
+  EXPECT_NEAR(b, a.duration(), 0.01 * a.duration());
+  fine.blend = coarse.blend = false;
+  EXPECT_EQ(timeParameterize(segments, limits, fine).duration(), timeParameterize(segments, limits, coarse).duration());
+}
+
 TEST(TimeParameterize, IsDeterministic) {
   const KinematicLimits limits = pumaLimits();
   const std::vector<PathSegment> segments{functionSegment(curved), linearSegment(curved(1.0), curved(0.0))};
@@ -358,6 +381,11 @@ TEST(TimeParameterize, RejectsBadOptionsAndFunctions) {
   options = TimingOptions{};
   options.max_deviation = -1.0;
   EXPECT_THROW(timeParameterize({linearSegment(a, b)}, limits, options), InputError);
+  for (double turn : {0.0, -0.04, 0.17, std::nan("")}) {
+    options = TimingOptions{};
+    options.max_interval_turn = turn;
+    EXPECT_THROW(timeParameterize({linearSegment(a, b)}, limits, options), InputError) << turn;
+  }
   EXPECT_THROW(timeParameterize({functionSegment(nullptr)}, limits), InputError);
   auto broken = [](double s) {
     JointVector q{};

@@ -1,9 +1,12 @@
 #include "puma_blocks/task/time_polish.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "puma_blocks/common/input_error.h"
 #include "puma_blocks/planning/joint_space.h"
 
 namespace ob = ompl::base;
@@ -16,19 +19,30 @@ class Span {
  public:
   Span(const std::vector<PathSegment>& before, const std::vector<PathSegment>& after, const KinematicLimits& limits,
        const TimingOptions& timing)
-      : before_(before), after_(after), limits_(limits), timing_(timing) {
-    timing_.dt = 1.0;  // only the duration and the blends are read: a coarse sampling saves most of the time
+      : before_(before), after_(after), limits_(limits), timing_(timing), screen_(timing) {
+    timing_.dt = screen_.dt = 1.0;  // only the durations and the blends are read: a coarse sampling saves time
+    screen_.max_interval_turn = std::max(timing.max_interval_turn, kScreenIntervalTurn);
   }
 
-  // The blended duration of the span with `path` in the middle; keeps the timing for blendsFree().
+  // The blended duration of the span with `path` in the middle, as the task times it; keeps the timing for
+  // arcClipped().
   double duration(const std::vector<JointVector>& path) {
-    segments_.assign(before_.begin(), before_.end());
-    std::vector<PathSegment> middle = polylineSegments(path);
-    if (!after_.empty()) middle.back().rest_at_end = false;
-    segments_.insert(segments_.end(), middle.begin(), middle.end());
-    segments_.insert(segments_.end(), after_.begin(), after_.end());
-    timed_ = timeParameterize(segments_, limits_, timing_);
+    try {
+      timed_ = timeParameterize(spanOf(path), limits_, timing_);
+    } catch (const InputError&) {
+      return kInf;  // a candidate the timing cannot take is no gain (the path it starts from was timed)
+    }
     return timed_.duration();
+  }
+
+  // The same on a coarser grid of the arcs: about half the cost, and within a few hundredths of a second of
+  // duration(). Most candidates are no faster, and this tells them apart.
+  double screen(const std::vector<JointVector>& path) {
+    try {
+      return timeParameterize(spanOf(path), limits_, screen_).duration();
+    } catch (const InputError&) {
+      return kInf;
+    }
   }
 
   // Whether the blend arc that rounds the corner at `vertex` in the last timing (none at an end without a tool
@@ -55,8 +69,22 @@ class Span {
  private:
   const std::vector<PathSegment>& before_;
   const std::vector<PathSegment>& after_;
+  const std::vector<PathSegment>& spanOf(const std::vector<JointVector>& path) {
+    segments_.assign(before_.begin(), before_.end());
+    std::vector<PathSegment> middle = polylineSegments(path);
+    if (!after_.empty()) middle.back().rest_at_end = false;
+    segments_.insert(segments_.end(), middle.begin(), middle.end());
+    segments_.insert(segments_.end(), after_.begin(), after_.end());
+    return segments_;
+  }
+
+  // rad: the screen's grid, four times the task's. Seed-5 with 1,000 timings a transfer: the polish takes 299 ms
+  // instead of 479 ms, for 63.57 s of motion against 63.55 s; at 0.32 rad it took 229 ms for 63.87 s.
+  static constexpr double kScreenIntervalTurn = 0.16;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
   const KinematicLimits& limits_;
-  TimingOptions timing_;
+  TimingOptions timing_, screen_;
   std::vector<PathSegment> segments_;
   Trajectory timed_;
 };
@@ -94,7 +122,8 @@ TimePolishResult polishForTime(const ob::SpaceInformation& si, std::vector<Joint
   Span span(before, after, limits, timing);
   StatePair states(si);
   const double initial = span.duration(path);
-  double best = initial;
+  if (!std::isfinite(initial)) return {};
+  double best = initial, best_screened = span.screen(path);
 
   int evaluations = 0;
   std::vector<JointVector> candidate;
@@ -108,6 +137,8 @@ TimePolishResult polishForTime(const ob::SpaceInformation& si, std::vector<Joint
     }
     if (!moved) return false;
     ++evaluations;
+    const double screened = span.screen(candidate);
+    if (!(screened < best_screened - options.min_gain)) return false;
     const double t = span.duration(candidate);
     if (!(t < best - options.min_gain)) return false;
     if (!states.edgeValid(candidate[i - 1], candidate[i]) || !states.edgeValid(candidate[i], candidate[i + 1]))
@@ -119,6 +150,7 @@ TimePolishResult polishForTime(const ob::SpaceInformation& si, std::vector<Joint
       if (span.arcClipped(si, v, states.a, states.b)) return false;
     path.swap(candidate);
     best = t;
+    best_screened = screened;
     return true;
   };
   // Each joint alone both ways, then the arm's three joints two at a time: those place the wrist, and together

@@ -129,7 +129,8 @@ double velocityCap(const JointVector& dq, double pad, const JointVector& v) {
 }
 
 // The intervals of one curve, appended to `out`; returns how many.
-std::size_t splitCurve(const PathCurve& curve, const JointVector& v, const JointVector& a, std::vector<Interval>& out) {
+std::size_t splitCurve(const PathCurve& curve, const JointVector& v, const JointVector& a, double max_turn,
+                       std::vector<Interval>& out) {
   const double length = curve.length();
   if (!(length > 0.0)) return 0;
   const DerivativeBounds& b = curve.bounds();
@@ -146,7 +147,7 @@ std::size_t splitCurve(const PathCurve& curve, const JointVector& v, const Joint
   }
   // Curvature (|q''| with |q'| = 1) bounds the turn per unit sigma.
   const double curvature = toEigen(b.second).norm();
-  const auto n = static_cast<std::size_t>(std::max(2.0, std::ceil(length * curvature / kMaxIntervalTurn)));
+  const auto n = static_cast<std::size_t>(std::max(2.0, std::ceil(length * curvature / max_turn)));
   const double d = length / static_cast<double>(n);
   const double turn = d * curvature;
   const double pad = turn * turn / 8.0;  // a unit harmonic exceeds its end values by at most this in between
@@ -172,7 +173,7 @@ std::size_t splitCurve(const PathCurve& curve, const JointVector& v, const Joint
 
 std::vector<MotionProfile> timeCurveChain(const std::vector<std::shared_ptr<const PathCurve>>& curves,
                                           const std::vector<bool>& stops, const JointVector& v,
-                                          const JointVector& a) {
+                                          const JointVector& a, double max_turn) {
   JointVector a_curved{};
   for (std::size_t i = 0; i < kDof; ++i) a_curved[i] = a[i] * kCurvedLimitSafety;
 
@@ -182,7 +183,7 @@ std::vector<MotionProfile> timeCurveChain(const std::vector<std::shared_ptr<cons
   for (std::size_t c = 0; c < curves.size(); ++c) {
     first[c] = intervals.size();
     if (stops[c]) stop_node.back() = true;
-    const std::size_t n = splitCurve(*curves[c], v, a, intervals);
+    const std::size_t n = splitCurve(*curves[c], v, a, max_turn, intervals);
     for (std::size_t k = 0; k < n; ++k) stop_node.push_back(false);
   }
   first[curves.size()] = intervals.size();

@@ -12,9 +12,9 @@
 
 namespace puma_blocks::detail {
 
-/// \brief The largest turn (rad of arc angle) of one phase-plane interval on a curved piece. The constraints
-/// are imposed at the interval's ends; in between they can be exceeded by about turn^2 / 8 of their value,
-/// which the safety factor below absorbs.
+/// \brief The largest turn (rad of arc angle) of one phase-plane interval on a curved piece, by default
+/// (TimingOptions::max_interval_turn). The constraints are imposed at the interval's ends; in between they can be
+/// exceeded by about turn^2 / 8 of their value, which the safety factor below absorbs.
 inline constexpr double kMaxIntervalTurn = 0.04;
 /// \brief Limits on curved pieces are multiplied by this (see kMaxIntervalTurn). Lines are timed exactly.
 inline constexpr double kCurvedLimitSafety = 0.998;
@@ -23,7 +23,7 @@ inline constexpr double kCurvedLimitSafety = 0.998;
 /// 0 < k < curves.size()) where `stops[k]`; `stops` has curves.size() + 1 entries.
 ///
 /// A line (zero second derivative) is one interval, timed exactly with MotionProfile::transition between the
-/// rates at its ends. Any other curve is split into equal intervals of at most kMaxIntervalTurn of turn, each
+/// rates at its ends. Any other curve is split into equal intervals of at most `max_turn` of turn, each
 /// with a constant sigma_ddot, and the joint limits |q_i' sigma_dot| <= v_i, |q_i' sigma_ddot + q_i''
 /// sigma_dot^2| <= a_i are imposed at both ends of every interval (with kCurvedLimitSafety). The backward pass
 /// finds the fastest rate at each node from which the end (and every stop) can still be reached; the forward
@@ -31,6 +31,6 @@ inline constexpr double kCurvedLimitSafety = 0.998;
 /// Returns one profile per curve, in order. Deterministic; allocation proportional to the grid.
 std::vector<MotionProfile> timeCurveChain(const std::vector<std::shared_ptr<const PathCurve>>& curves,
                                           const std::vector<bool>& stops, const JointVector& v,
-                                          const JointVector& a);
+                                          const JointVector& a, double max_turn = kMaxIntervalTurn);
 
 }  // namespace puma_blocks::detail

@@ -34,6 +34,8 @@ void validateOptions(const TimingOptions& options) {
     throw InputError(kSource, "options.dt", "expected a finite number > 0 (s)");
   if (!(std::isfinite(options.max_deviation) && options.max_deviation > 0.0))
     throw InputError(kSource, "options.max_deviation", "expected a finite number > 0 (rad)");
+  if (!(options.max_interval_turn > 0.0 && options.max_interval_turn <= 0.16))
+    throw InputError(kSource, "options.max_interval_turn", "expected a number in (0, 0.16] (rad)");
   if (!(std::isfinite(options.continuity_tolerance) && options.continuity_tolerance >= 0.0))
     throw InputError(kSource, "options.continuity_tolerance", "expected a finite number >= 0 (rad)");
 }
@@ -78,7 +80,7 @@ struct NodeTimes {
 
 // Rounds the corners of the polyline (per-node deviations) and times it as one motion along the phase plane.
 NodeTimes appendBlended(TimedPath& path, const std::vector<JointVector>& waypoints,
-                        const std::vector<double>& deviation, const JointLimits& limits) {
+                        const std::vector<double>& deviation, const JointLimits& limits, double max_turn) {
   const detail::BlendedPolyline polyline = detail::blendPolyline(waypoints, deviation);
   const std::size_t n = polyline.full_lines.size();
   // The chain: line 0, arc 1, line 1, ..., line n - 1; lines squeezed to nothing between two arcs are left out.
@@ -99,7 +101,7 @@ NodeTimes appendBlended(TimedPath& path, const std::vector<JointVector>& waypoin
   }
   stops.push_back(true);
   const std::vector<MotionProfile> profiles =
-      detail::timeCurveChain(curves, stops, limits.velocity, limits.acceleration);
+      detail::timeCurveChain(curves, stops, limits.velocity, limits.acceleration, max_turn);
   std::vector<double> start(curves.size() + 1);
   for (std::size_t c = 0; c < curves.size(); ++c) {
     start[c] = path.duration();
@@ -161,7 +163,7 @@ void appendLinearRun(TimedPath& path, const std::vector<PathSegment>& segments, 
     return;
   }
   if (blend && waypoints.size() > 2) {
-    const NodeTimes times = appendBlended(path, waypoints, deviation, limits);
+    const NodeTimes times = appendBlended(path, waypoints, deviation, limits, options.max_interval_turn);
     record(times.t0, times.t1);
     for (std::size_t k = first; k < last; ++k) {
       const std::size_t node = end_node[k - first];

@@ -25,6 +25,12 @@ struct TimingOptions {
   FunctionSampling function_sampling{};
   /// Largest allowed gap between the end of a segment and the start of the next, rad (per joint).
   double continuity_tolerance = 1e-6;
+  /// With blending: the largest turn of one phase-plane interval on an arc, rad, in (0, 0.16] (a grid four times
+  /// coarser than the default already loses a corner's rate on some paths of seed-5). The limits are kept at
+  /// the intervals' ends and may be passed in between by about turn^2 / 8 of their value, which the 0.2 % the arcs
+  /// are timed below them absorbs up to the default 0.04. A coarser grid times faster, a little slower and not
+  /// within the limits: for estimates only (polishForTime screens its candidates so).
+  double max_interval_turn = 0.04;
 };
 
 /// \brief Times `segments` so that no joint exceeds its velocity or acceleration limit, velocities are
