@@ -80,7 +80,9 @@ TEST(TimePolish, ShortensTheWayRoundTheWallAndKeepsItFree) {
     for (std::size_t i = 1; i < p.after.size(); ++i)
       EXPECT_TRUE(straightMotionValid(*scene, p.after[i - 1], p.after[i], fine)) << "seed " << seed << " edge " << i;
     // The arcs it changed were checked: what was free blended stays free.
-    if (blendedFree(*scene, p.before)) EXPECT_TRUE(blendedFree(*scene, p.after)) << "seed " << seed;
+    if (blendedFree(*scene, p.before)) {
+      EXPECT_TRUE(blendedFree(*scene, p.after)) << "seed " << seed;
+    }
     polished += p.saved > 0.05;
   }
   // A path whose blends already clip the wall keeps them (every arc a move changes must be free): seeds 2, 3 and 6

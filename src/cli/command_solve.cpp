@@ -170,7 +170,7 @@ int runSolve(const std::vector<std::string>& args) {
        "keeping each change that shortens the motion (200 is enough for the shipped scenes); 0: none")
       ("polish", po::value<int>()->default_value(0),
        "timings each transfer may spend moving its vertices to where the blended motion is fastest (400: seed-5 "
-       "3 % faster for about 0.2 s more); 0: none")
+       "3.4 % faster for about 0.15 s more); 0: none")
       ("strict-margin", "a move that cannot keep the margin fails (default: it keeps half, then none, and says so)")
       ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
       ("threads", po::value<long>()->default_value(0),

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "puma_blocks/common/joint_distance.h"
+#include "puma_blocks/planning/edge_checker.h"
 #include "puma_blocks/planning/joint_space.h"
 #include "puma_blocks/planning/motion_planner.h"
 
@@ -43,26 +44,6 @@ JointVector pointAt(const std::vector<JointVector>& path, const std::vector<doub
   return lerp(path[edge], path[edge + 1], length > 0.0 ? (at - s[edge]) / length : 0.0);
 }
 
-class EdgeChecker {
- public:
-  explicit EdgeChecker(const ob::SpaceInformation& si) : si_(si), a_(si.allocState()), b_(si.allocState()) {}
-  ~EdgeChecker() {
-    si_.freeState(a_);
-    si_.freeState(b_);
-  }
-  EdgeChecker(const EdgeChecker&) = delete;
-  EdgeChecker& operator=(const EdgeChecker&) = delete;
-  bool valid(const JointVector& from, const JointVector& to) {
-    fromJointVector(from, a_);
-    fromJointVector(to, b_);
-    return si_.checkMotion(a_, b_);
-  }
-
- private:
-  const ob::SpaceInformation& si_;
-  ob::State* a_;
-  ob::State* b_;
-};
 
 }  // namespace
 

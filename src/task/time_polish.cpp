@@ -7,7 +7,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "puma_blocks/common/input_error.h"
-#include "puma_blocks/planning/joint_space.h"
+#include "puma_blocks/planning/edge_checker.h"
 
 namespace ob = ompl::base;
 
@@ -46,21 +46,21 @@ class Span {
   }
 
   // Whether the blend arc that rounds the corner at `vertex` in the last timing (none at an end without a tool
-  // line beyond it) is an invalid motion on si. The polyline's edges are checked by the caller; the arcs leave them
+  // line beyond it) is an invalid motion for `edges`. The polyline's edges are checked by the caller; the arcs leave them
   // by up to the blend's deviation, and where one clips an obstacle the final re-check rounds it less, giving back
   // time the polish counted as gained.
-  bool arcClipped(const ob::SpaceInformation& si, std::size_t vertex, ob::State* a, ob::State* b) const {
+  bool arcClipped(EdgeChecker& edges, std::size_t vertex) const {
     // An arc within 0.1 rad of its corner is a few tenths of a radian long: 32 chords leave it by far less than
     // the padding the transfers are planned with.
     constexpr int kChords = 32;
     const int corner = static_cast<int>(before_.size() + vertex) - 1;  // the segment that ends at the vertex
     for (const Trajectory::Blend& blend : timed_.blends) {
       if (blend.segment != corner) continue;
-      fromJointVector(timed_.at(blend.t0).q, a);
+      JointVector from = timed_.at(blend.t0).q;
       for (int k = 1; k <= kChords; ++k) {
-        fromJointVector(timed_.at(blend.t0 + (blend.t1 - blend.t0) * k / kChords).q, b);
-        if (!si.checkMotion(a, b)) return true;
-        si.copyState(a, b);
+        const JointVector to = timed_.at(blend.t0 + (blend.t1 - blend.t0) * k / kChords).q;
+        if (!edges.valid(from, to)) return true;
+        from = to;
       }
     }
     return false;
@@ -89,28 +89,6 @@ class Span {
   Trajectory timed_;
 };
 
-class StatePair {
- public:
-  explicit StatePair(const ob::SpaceInformation& si) : si_(si), a(si.allocState()), b(si.allocState()) {}
-  ~StatePair() {
-    si_.freeState(a);
-    si_.freeState(b);
-  }
-  StatePair(const StatePair&) = delete;
-  StatePair& operator=(const StatePair&) = delete;
-  bool edgeValid(const JointVector& from, const JointVector& to) {
-    fromJointVector(from, a);
-    fromJointVector(to, b);
-    return si_.checkMotion(a, b);
-  }
-
- private:
-  const ob::SpaceInformation& si_;
-
- public:
-  ob::State* a;
-  ob::State* b;
-};
 
 }  // namespace
 
@@ -120,7 +98,7 @@ TimePolishResult polishForTime(const ob::SpaceInformation& si, std::vector<Joint
   if (path.size() < 3 || options.evaluations <= 0) return {};
   const ob::RealVectorBounds& bounds = si.getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
   Span span(before, after, limits, timing);
-  StatePair states(si);
+  EdgeChecker edges(si);
   const double initial = span.duration(path);
   if (!std::isfinite(initial)) return {};
   double best = initial, best_screened = span.screen(path);
@@ -141,13 +119,13 @@ TimePolishResult polishForTime(const ob::SpaceInformation& si, std::vector<Joint
     if (!(screened < best_screened - options.min_gain)) return false;
     const double t = span.duration(candidate);
     if (!(t < best - options.min_gain)) return false;
-    if (!states.edgeValid(candidate[i - 1], candidate[i]) || !states.edgeValid(candidate[i], candidate[i + 1]))
+    if (!edges.valid(candidate[i - 1], candidate[i]) || !edges.valid(candidate[i], candidate[i + 1]))
       return false;
     // Moving vertex i changes the arcs at it and at its two neighbours. Each must be free, even one that clipped
     // before: the time a clipping arc seems to gain is given back when the final re-check rounds it less (seed-5,
     // 1,000 timings a transfer: 63.55 s so, 64.13 s letting clipped arcs stay clipped).
     for (std::size_t v = i - 1; v <= i + 1; ++v)
-      if (span.arcClipped(si, v, states.a, states.b)) return false;
+      if (span.arcClipped(edges, v)) return false;
     path.swap(candidate);
     best = t;
     best_screened = screened;
@@ -155,8 +133,8 @@ TimePolishResult polishForTime(const ob::SpaceInformation& si, std::vector<Joint
   };
   // Each joint alone both ways, then the arm's three joints two at a time: those place the wrist, and together
   // they move it along lines that neither takes alone (round the wall's end, a single joint's move collides where
-  // a pair's does not). Seed-5 with 1,000 timings a transfer: 64.05 s with single joints, 63.55 s with these pairs,
-  // 64.01 s with every pair of the six joints.
+  // a pair's does not). Seed-5 with 1,000 timings a transfer, before the screen: 64.05 s with single joints,
+  // 63.55 s with these pairs, 64.01 s with every pair of the six joints.
   std::vector<JointVector> directions;
   auto makeDirections = [&directions](double step) {
     directions.clear();
