@@ -132,5 +132,27 @@ TEST(TimePolish, SeedFiveIsFasterPolishedAndSoundAsEverySolve) {
   EXPECT_GE(b.min_clearance, polished.options.margin - 1e-4) << "the polished transfers give up the margin";
 }
 
+// A move's two transfers are polished side by side: the trajectory is the one thread's, on any number (also run
+// under ThreadSanitizer, scripts/sanitize).
+TEST(Concurrency, ThePolishedSolveIsTheSameOnAnyNumberOfThreads) {
+  std::vector<Trajectory> runs;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    test::Fixture f = test::load("seed-4-one-stack");
+    f.options.polish = 150;
+    f.options.threads = threads;
+    const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);
+    ASSERT_TRUE(r.solved) << r.failure;
+    ASSERT_GT(r.polish.changed, 0);
+    runs.push_back(r.trajectory);
+  }
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    ASSERT_EQ(runs[k].points.size(), runs[0].points.size()) << "threads " << k + 1;
+    for (std::size_t i = 0; i < runs[0].points.size(); ++i) {
+      ASSERT_EQ(runs[k].points[i].t, runs[0].points[i].t);
+      ASSERT_EQ(runs[k].points[i].q, runs[0].points[i].q);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace puma_blocks
