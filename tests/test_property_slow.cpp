@@ -3,7 +3,8 @@
 // solve reported as solved is collision-free against the world when re-checked far finer than the solver's own
 // check, with a check that shares nothing with it (no FCL: points on every link primitive and the held block,
 // tested analytically against the table, obstacles and resting blocks), and the blocks end in the goal tower
-// (replayed from the attach / detach events, not read from the result's final positions).
+// (replayed from the attach / detach events, not read from the result's final positions); the random scenes also
+// with the polish (`--polish 400`).
 //
 // Resolution: no point of the arm moves more than 2 mm between checked instants (the solver plans at 5 mm and
 // re-checks at 2.5 mm), surface points 3 mm apart. What keeps it cheap (8 scenes in ~17 s here, where testing
@@ -207,7 +208,8 @@ struct SceneCounts {
 };
 
 // Solves `count` scenes of `generate` and checks every solved one as the file comment says.
-SceneCounts checkSolvedScenes(Scenario (*generate)(std::mt19937_64&, int), int count, std::uint64_t seed) {
+SceneCounts checkSolvedScenes(Scenario (*generate)(std::mt19937_64&, int), int count, std::uint64_t seed,
+                              int polish = 0) {
   const auto robot = test::puma();
   const SelfCollisionMatrix& matrix = test::shippedMatrix();
   TaskOptions options;
@@ -215,6 +217,7 @@ SceneCounts checkSolvedScenes(Scenario (*generate)(std::mt19937_64&, int), int c
   options.plan.time_limit = 1.0;
   options.max_candidates = 2;  // a scene the arm cannot do fails fast instead of retrying for minutes
   options.limits = loadKinematicLimits(defaultLimitsPath());
+  options.polish = polish;
   // The fastest a point can speed up (m/s^2) under the acceleration limits the trajectory is timed with.
   const double accel_bound = pointSpeedBound(options.limits.accelerationLimits());
   std::mt19937_64 rng(seed);
@@ -310,6 +313,13 @@ SceneCounts checkSolvedScenes(Scenario (*generate)(std::mt19937_64&, int), int c
 TEST(PropertySlow, EverySolvedTrajectoryIsCollisionFreeAndBuildsTheTower) {
   const auto [valid, solved, tilted] = checkSolvedScenes(randomScene, kScenes, 20240613);
   // The property must not hold vacuously.
+  EXPECT_GE(valid, kScenes / 2);
+  EXPECT_GE(solved, valid / 2) << valid << " valid scenes, " << solved << " solved";
+}
+
+// The polish moves the transfers' vertices after planning, up to the obstacles, and reshapes the blends round them.
+TEST(PropertySlow, EverySolvedPolishedTrajectoryIsCollisionFreeAndBuildsTheTower) {
+  const auto [valid, solved, tilted] = checkSolvedScenes(randomScene, kScenes, 20240613, 400);
   EXPECT_GE(valid, kScenes / 2);
   EXPECT_GE(solved, valid / 2) << valid << " valid scenes, " << solved << " solved";
 }

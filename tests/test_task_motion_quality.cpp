@@ -55,8 +55,18 @@ nlohmann::json solveAndRead(Fixture& f, const std::string& name) {
 
 class WrittenMotion : public ::testing::TestWithParam<const char*> {};
 
+// A scene's name, or "NAME+polish": solved with 400 timings of polish a transfer (TaskOptions::polish), whose
+// transfers run into the tool lines at other angles.
+Fixture loadCase(const std::string& name) {
+  const std::string suffix = "+polish";
+  const bool polish = name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  Fixture f = load(polish ? name.substr(0, name.size() - suffix.size()) : name);
+  if (polish) f.options.polish = 400;
+  return f;
+}
+
 TEST_P(WrittenMotion, ToolLinesAreStraightAndTheArmRestsAtEveryGraspAndRelease) {
-  Fixture f = load(GetParam());
+  Fixture f = loadCase(GetParam());
   const nlohmann::json j = solveAndRead(f, GetParam());
   const nlohmann::json& points = j.at("trajectory").at("points");
   const Pose base = f.scenario.basePose();
@@ -90,7 +100,7 @@ TEST_P(WrittenMotion, ToolLinesAreStraightAndTheArmRestsAtEveryGraspAndRelease) 
 }
 
 TEST_P(WrittenMotion, KeepsTheMarginAndIsNoFasterThanEitherLowerBound) {
-  Fixture f = load(GetParam());
+  Fixture f = loadCase(GetParam());
   const nlohmann::json j = solveAndRead(f, GetParam());
   EXPECT_GE(j.at("min_clearance_m").get<double>(), f.options.margin - 0.5 * f.options.check_step);
   const nlohmann::json& trajectory = j.at("trajectory");
@@ -182,7 +192,8 @@ TEST(PlannerOnly, PlansEveryTransferWithTheNamedPlanner) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, WrittenMotion,
-                         ::testing::Values("seed-3-scattered", "seed-4-one-stack", "seed-5-two-stacks"));
+                         ::testing::Values("seed-3-scattered", "seed-4-one-stack", "seed-5-two-stacks",
+                                           "seed-5-two-stacks+polish"));
 
 TEST(BlendRepair, ABlendThatClipsTheWallIsCaughtAndRoundedLess) {
   const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
