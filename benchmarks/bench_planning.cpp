@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,9 @@
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/model/robot_model.h"
 #include "puma_blocks/planning/motion_planner.h"
+#include "puma_blocks/planning/planning_setup.h"
+#include "puma_blocks/task/task_options.h"
+#include "puma_blocks/task/time_polish.h"
 #include "puma_blocks/scenario/scenario.h"
 
 namespace {
@@ -88,9 +92,49 @@ void BM_AcrossWallRRT(benchmark::State& state) { acrossWall(state, "rrt"); }
 // The same with the sphere model raking the motions (`--checker spheres`, the command line's default).
 void BM_AcrossWallRRTConnectSpheres(benchmark::State& state) { acrossWall(state, "rrtconnect", StateChecker::Spheres); }
 
+// `solve --polish 400` on the way round the wall, planned as solve plans a transfer (straight line, via points,
+// shortcuts, spheres) but on the bare scene, from rest to rest: ms a polish, the timings it spent and the seconds
+// it took off (seeds 1, 2, ...; a path without an interior vertex is skipped).
+void BM_PolishAcrossWall(benchmark::State& state) {
+  const Fixture& f = fixture();
+  PlanOptions options;
+  options.checker = StateChecker::Spheres;
+  options.interpolate = false;
+  options.direct_first = true;
+  options.via_points = 120;
+  options.partial_shortcuts = 20;
+  TaskOptions task;
+  task.limits = loadKinematicLimits(defaultLimitsPath());
+  TimePolishOptions polish;
+  polish.evaluations = 400;
+  std::vector<double> times, timings, saved;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::vector<JointVector> path;
+    PlanningSetup setup;
+    while (path.size() < 3) {
+      options.seed = ++seed;
+      path = planMotion(f.checker, f.query.from, f.query.to, options).waypoints;
+      setup = makePlanningSetup(f.checker, f.query.from, f.query.to, options);
+    }
+    state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    const TimePolishResult r =
+        polishForTime(*setup.simple->getSpaceInformation(), path, {}, {}, task.limits, task.timing, polish);
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    timings.push_back(r.timings);
+    saved.push_back(r.saved_s);
+  }
+  state.counters["median_ms"] = median(times);
+  state.counters["timings"] = median(timings);
+  state.counters["saved_s"] = median(saved);
+}
+
 BENCHMARK(BM_AcrossWallRRTConnect)->UseManualTime()->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AcrossWallRRTConnectSpheres)->UseManualTime()->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AcrossWallRRT)->UseManualTime()->Iterations(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PolishAcrossWall)->Iterations(30)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -68,11 +68,12 @@ std::vector<PathSegment> taskPath() {
   return path;
 }
 
-void timeTask(benchmark::State& state, bool blend) {
+void timeTask(benchmark::State& state, bool blend, double max_interval_turn = TimingOptions{}.max_interval_turn) {
   const std::vector<PathSegment> path = taskPath();
   const KinematicLimits limits = loadKinematicLimits(defaultLimitsPath());
   TimingOptions options;
   options.blend = blend;
+  options.max_interval_turn = max_interval_turn;
   Trajectory trajectory;
   for (auto _ : state) {
     trajectory = timeParameterize(path, limits, options);
@@ -85,6 +86,8 @@ void timeTask(benchmark::State& state, bool blend) {
 
 void BM_TimeParameterizeRestToRest(benchmark::State& state) { timeTask(state, false); }
 void BM_TimeParameterizeBlended(benchmark::State& state) { timeTask(state, true); }
+// On the arc grid the polish screens its candidates with (TimingOptions::max_interval_turn, polishForTime).
+void BM_TimeParameterizeBlendedCoarse(benchmark::State& state) { timeTask(state, true, 0.16); }
 
 void BM_CheckLimits(benchmark::State& state) {
   const KinematicLimits limits = loadKinematicLimits(defaultLimitsPath());
@@ -109,6 +112,7 @@ void BM_SamplePathBlended(benchmark::State& state) {
 
 BENCHMARK(BM_TimeParameterizeRestToRest)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TimeParameterizeBlended)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TimeParameterizeBlendedCoarse)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CheckLimits)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SamplePathBlended)->Unit(benchmark::kMicrosecond);
 
