@@ -46,9 +46,9 @@ class Span {
   }
 
   // Whether the blend arc that rounds the corner at `vertex` in the last timing (none at an end without a tool
-  // line beyond it) is an invalid motion for `edges`. The polyline's edges are checked by the caller; the arcs leave them
-  // by up to the blend's deviation, and where one clips an obstacle the final re-check rounds it less, giving back
-  // time the polish counted as gained.
+  // line beyond it) is an invalid motion for `edges`. The polyline's edges are checked by the caller; the arcs
+  // leave them by up to the blend's deviation, and where one clips an obstacle the final re-check rounds it less,
+  // giving back time the polish counted as gained.
   bool arcClipped(EdgeChecker& edges, std::size_t vertex) const {
     // An arc within 0.1 rad of its corner is a few tenths of a radian long: 32 chords leave it by far less than
     // the padding the transfers are planned with.
@@ -89,86 +89,119 @@ class Span {
   Trajectory timed_;
 };
 
-
-}  // namespace
-
-TimePolishResult polishForTime(const ob::SpaceInformation& si, std::vector<JointVector>& path,
-                     const std::vector<PathSegment>& before, const std::vector<PathSegment>& after,
-                     const KinematicLimits& limits, const TimingOptions& timing, const TimePolishOptions& options) {
-  if (path.size() < 3 || options.evaluations <= 0) return {};
-  const ob::RealVectorBounds& bounds = si.getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
-  Span span(before, after, limits, timing);
-  EdgeChecker edges(si);
-  const double initial = span.duration(path);
-  if (!std::isfinite(initial)) return {};
-  double best = initial, best_screened = span.screen(path);
-
-  int evaluations = 0;
-  std::vector<JointVector> candidate;
-  // One try: vertex i moved by `delta`; kept when it shortens the span and everything it changed is valid.
-  auto tryMove = [&](std::size_t i, const JointVector& delta) {
-    candidate = path;
-    bool moved = false;
-    for (std::size_t j = 0; j < kDof; ++j) {
-      candidate[i][j] = std::clamp(candidate[i][j] + delta[j], bounds.low[j], bounds.high[j]);
-      moved = moved || candidate[i][j] != path[i][j];
-    }
-    if (!moved) return false;
-    ++evaluations;
-    const double screened = span.screen(candidate);
-    if (!(screened < best_screened - options.min_gain)) return false;
-    const double t = span.duration(candidate);
-    if (!(t < best - options.min_gain)) return false;
-    if (!edges.valid(candidate[i - 1], candidate[i]) || !edges.valid(candidate[i], candidate[i + 1]))
-      return false;
-    // Moving vertex i changes the arcs at it and at its two neighbours. Each must be free, even one that clipped
-    // before: the time a clipping arc seems to gain is given back when the final re-check rounds it less (seed-5,
-    // 1,000 timings a transfer: 63.55 s so, 64.13 s letting clipped arcs stay clipped).
-    for (std::size_t v = i - 1; v <= i + 1; ++v)
-      if (span.arcClipped(edges, v)) return false;
-    path.swap(candidate);
-    best = t;
-    best_screened = screened;
-    return true;
-  };
-  // Each joint alone both ways, then the arm's three joints two at a time: those place the wrist, and together
-  // they move it along lines that neither takes alone (round the wall's end, a single joint's move collides where
-  // a pair's does not). Seed-5 with 1,000 timings a transfer, before the screen: 64.05 s with single joints,
-  // 63.55 s with these pairs, 64.01 s with every pair of the six joints.
+// The moves tried at one step: each joint alone both ways, then the arm's three joints two at a time. Those place
+// the wrist, and together they move it along lines that neither takes alone (round the wall's end, a single
+// joint's move collides where a pair's does not). Seed-5 with 1,000 timings a transfer, before the screen:
+// 64.05 s with single joints, 63.55 s with these pairs, 64.01 s with every pair of the six joints.
+std::vector<JointVector> searchDirections(double step) {
   std::vector<JointVector> directions;
-  auto makeDirections = [&directions](double step) {
-    directions.clear();
-    for (std::size_t j = 0; j < kDof; ++j)
-      for (double sign : {1.0, -1.0}) {
-        JointVector d{};
-        d[j] = sign * step;
-        directions.push_back(d);
-      }
-    for (std::size_t j = 0; j < 3; ++j)
-      for (std::size_t k = j + 1; k < 3; ++k)
-        for (double sj : {1.0, -1.0})
-          for (double sk : {1.0, -1.0}) {
-            JointVector d{};
-            d[j] = sj * step;
-            d[k] = sk * step;
-            directions.push_back(d);
-          }
-  };
-  for (double step : options.steps) {
-    makeDirections(step);
+  for (std::size_t j = 0; j < kDof; ++j)
+    for (double sign : {1.0, -1.0}) {
+      JointVector d{};
+      d[j] = sign * step;
+      directions.push_back(d);
+    }
+  for (std::size_t j = 0; j < 3; ++j)
+    for (std::size_t k = j + 1; k < 3; ++k)
+      for (double sj : {1.0, -1.0})
+        for (double sk : {1.0, -1.0}) {
+          JointVector d{};
+          d[j] = sj * step;
+          d[k] = sk * step;
+          directions.push_back(d);
+        }
+  return directions;
+}
+
+// The pattern search over one path's interior vertices.
+class Search {
+ public:
+  Search(const ob::SpaceInformation& si, std::vector<JointVector>& path, Span& span, const TimePolishOptions& options)
+      : bounds_(si.getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds()),
+        path_(path),
+        span_(span),
+        edges_(si),
+        options_(options) {}
+
+  TimePolishResult run() {
+    const double initial = span_.duration(path_);
+    if (!std::isfinite(initial)) return {};
+    best_ = initial;
+    best_screened_ = span_.screen(path_);
+    for (double step : options_.steps) sweepAt(step);
+    return {initial - best_, evaluations_};
+  }
+
+ private:
+  bool budgetLeft() const { return evaluations_ < options_.evaluations; }
+
+  // Sweeps over the vertices at one step until a sweep keeps nothing.
+  void sweepAt(double step) {
+    const std::vector<JointVector> directions = searchDirections(step);
     bool improved = true;
-    while (improved && evaluations < options.evaluations) {
+    while (improved && budgetLeft()) {
       improved = false;
-      for (std::size_t i = 1; i + 1 < path.size(); ++i)
+      for (std::size_t i = 1; i + 1 < path_.size(); ++i)
         for (std::size_t d = 0; d < directions.size(); ++d) {
           // A move that paid is repeated: the time falls along one direction for several steps.
           bool kept = false;
-          while (evaluations < options.evaluations && tryMove(i, directions[d])) kept = improved = true;
+          while (budgetLeft() && tryMove(i, directions[d])) kept = improved = true;
           if (kept && d % 2 == 0 && d < 2 * kDof) ++d;  // a single joint's opposite direction undoes it
         }
     }
   }
-  return {initial - best, evaluations};
+
+  // Vertex i moved by `delta`; kept when it shortens the span and everything it changed is valid.
+  bool tryMove(std::size_t i, const JointVector& delta) {
+    candidate_ = path_;
+    bool moved = false;
+    for (std::size_t j = 0; j < kDof; ++j) {
+      candidate_[i][j] = std::clamp(candidate_[i][j] + delta[j], bounds_.low[j], bounds_.high[j]);
+      moved = moved || candidate_[i][j] != path_[i][j];
+    }
+    if (!moved) return false;
+    ++evaluations_;
+    const double screened = span_.screen(candidate_);
+    if (!(screened < best_screened_ - options_.min_gain)) return false;
+    const double t = span_.duration(candidate_);
+    if (!(t < best_ - options_.min_gain) || !changedPartsValid(i)) return false;
+    path_.swap(candidate_);
+    best_ = t;
+    best_screened_ = screened;
+    return true;
+  }
+
+  // The candidate's two edges at vertex i, and the arcs at it and at its two neighbours (span_ holds its timing).
+  // Each arc must be free, even one that clipped before: the time a clipping arc seems to gain is given back when
+  // the final re-check rounds it less (seed-5, 1,000 timings a transfer: 63.55 s so, 64.13 s letting clipped arcs
+  // stay clipped).
+  bool changedPartsValid(std::size_t i) {
+    if (!edges_.valid(candidate_[i - 1], candidate_[i]) || !edges_.valid(candidate_[i], candidate_[i + 1]))
+      return false;
+    for (std::size_t v = i - 1; v <= i + 1; ++v)
+      if (span_.arcClipped(edges_, v)) return false;
+    return true;
+  }
+
+  const ob::RealVectorBounds& bounds_;
+  std::vector<JointVector>& path_;
+  Span& span_;
+  EdgeChecker edges_;
+  const TimePolishOptions& options_;
+  std::vector<JointVector> candidate_;
+  double best_ = 0.0, best_screened_ = 0.0;
+  int evaluations_ = 0;
+};
+
+}  // namespace
+
+TimePolishResult polishForTime(const ob::SpaceInformation& si, std::vector<JointVector>& path,
+                               const std::vector<PathSegment>& before, const std::vector<PathSegment>& after,
+                               const KinematicLimits& limits, const TimingOptions& timing,
+                               const TimePolishOptions& options) {
+  if (path.size() < 3 || options.evaluations <= 0) return {};
+  Span span(before, after, limits, timing);
+  return Search(si, path, span, options).run();
 }
 
 }  // namespace puma_blocks
