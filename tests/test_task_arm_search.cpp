@@ -90,6 +90,39 @@ TEST(ArmSearch, TheSameTrajectoryWithAnyNumberOfThreads) {
   }
 }
 
+// With the polish, the search compares its tries unpolished and the arms it keeps are solved again polished: the
+// same arms and changes as the search alone, the trajectory of a solve with those arms and the polish, and shorter.
+TEST(ArmSearch, WithThePolishTheArmsKeptArePolished) {
+  Fixture f = load("seed-4-one-stack");
+  f.options.arm_search = 30;
+  const TaskResult searched = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  f.options.polish = 200;
+  const TaskResult polished = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(searched.solved && polished.solved) << searched.failure << polished.failure;
+  EXPECT_EQ(polished.arm_search.solves, searched.arm_search.solves);
+  EXPECT_EQ(polished.arm_search.changes, searched.arm_search.changes);
+  EXPECT_DOUBLE_EQ(polished.arm_search.initial_duration_s, searched.arm_search.initial_duration_s);
+  ASSERT_EQ(polished.moves.size(), searched.moves.size());
+  for (std::size_t k = 0; k < searched.moves.size(); ++k) {
+    EXPECT_EQ(polished.moves[k].arms.pick, searched.moves[k].arms.pick) << "move " << k + 1;
+    EXPECT_EQ(polished.moves[k].arms.place, searched.moves[k].arms.place) << "move " << k + 1;
+  }
+  EXPECT_GT(polished.polish.changed, 0);
+  EXPECT_LT(polished.duration_s, searched.duration_s - 0.5);
+  test::expectTrajectorySound(f, polished);
+
+  Fixture direct = load("seed-4-one-stack");
+  direct.options.polish = 200;
+  for (const MoveRecord& m : searched.moves) direct.options.arms.push_back(m.arms);
+  const TaskResult same = solveTask(direct.robot, direct.scenario, direct.matrix, direct.options);
+  ASSERT_TRUE(same.solved) << same.failure;
+  ASSERT_EQ(same.trajectory.points.size(), polished.trajectory.points.size());
+  for (std::size_t i = 0; i < same.trajectory.points.size(); ++i) {
+    ASSERT_EQ(same.trajectory.points[i].t, polished.trajectory.points[i].t) << i;
+    ASSERT_EQ(same.trajectory.points[i].q, polished.trajectory.points[i].q) << i;
+  }
+}
+
 TEST(ArmSearch, NoneWithoutABudget) {
   Fixture f = load("seed-3-scattered");
   const TaskResult r = solveTask(f.robot, f.scenario, f.matrix, f.options);

@@ -80,9 +80,11 @@ void printSummary(const TaskResult& r, const TaskOptions& o) {
   std::printf("lower bound with the straight zones at the grasps and releases %.2f s (%.2fx)\n", r.zone_bound_s,
               ratio(r.duration_s, r.zone_bound_s));
   if (r.arm_search.solves > 0)
-    std::printf("arm search: %d solves, %d arm change%s kept, motion %.2f s -> %.2f s (%+.1f %%)\n", r.arm_search.solves,
-                r.arm_search.changes, r.arm_search.changes == 1 ? "" : "s", r.arm_search.initial_duration_s,
-                r.duration_s, 100.0 * (r.duration_s / r.arm_search.initial_duration_s - 1.0));
+    std::printf("arm search: %d solves, %d arm change%s kept, motion %.2f s -> %.2f s (%+.1f %%%s)\n",
+                r.arm_search.solves, r.arm_search.changes, r.arm_search.changes == 1 ? "" : "s",
+                r.arm_search.initial_duration_s, r.duration_s,
+                100.0 * (r.duration_s / r.arm_search.initial_duration_s - 1.0),
+                o.polish > 0 ? ", the arms kept then polished" : "");
   if (o.polish > 0)
     std::printf("polish: %d transfer%s changed, %.2f s taken off their spans, %d timings in %.1f ms\n",
                 r.polish.changed, r.polish.changed == 1 ? "" : "s", r.polish.saved_s, r.polish.timings,

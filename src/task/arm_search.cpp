@@ -143,4 +143,17 @@ TaskResult searchArms(const std::shared_ptr<const RobotModel>& robot, const Scen
   return best;
 }
 
+TaskResult polishSearchedArms(const std::shared_ptr<const RobotModel>& robot, const Scenario& scenario,
+                              const SelfCollisionMatrix& self_collision, const TaskOptions& solved_with, int polish,
+                              TaskResult searched) {
+  TaskOptions options = tryOptions(solved_with, armsOf(searched));
+  options.polish = polish;
+  options.threads = solved_with.threads;  // one solve: every thread the search had
+  TaskResult polished = solveTask(robot, scenario, self_collision, options);
+  if (!polished.solved) return searched;
+  polished.attempts = std::move(searched.attempts);
+  polished.arm_search = searched.arm_search;
+  return polished;
+}
+
 }  // namespace puma_blocks

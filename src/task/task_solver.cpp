@@ -760,9 +760,15 @@ TaskResult solveTask(std::shared_ptr<const RobotModel> robot, const Scenario& sc
                      const SelfCollisionMatrix& self_collision, const TaskOptions& options) {
   const Clock::time_point t0 = Clock::now();
   TaskOptions solved_with;
-  TaskResult r = solveWithRecovery(robot, scenario, self_collision, options, solved_with, t0);
-  if (r.solved && options.arm_search > 0 && !cancelRequested())
+  // With the arm search the tries are compared unpolished, and only the arms it keeps are polished.
+  TaskOptions first = options;
+  if (options.arm_search > 0) first.polish = 0;
+  TaskResult r = solveWithRecovery(robot, scenario, self_collision, first, solved_with, t0);
+  if (r.solved && options.arm_search > 0 && !cancelRequested()) {
     r = searchArms(robot, scenario, self_collision, solved_with, std::move(r));
+    if (options.polish > 0 && !cancelRequested())
+      r = polishSearchedArms(robot, scenario, self_collision, solved_with, options.polish, std::move(r));
+  }
   r.timing.total_s = secondsSince(t0);
   return r;
 }

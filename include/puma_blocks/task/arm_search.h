@@ -23,4 +23,12 @@ namespace puma_blocks {
 TaskResult searchArms(const std::shared_ptr<const RobotModel>& robot, const Scenario& scenario,
                       const SelfCollisionMatrix& self_collision, const TaskOptions& solved_with, TaskResult solved);
 
+/// \brief `searched`, the arm search's result (solved without the polish), solved again with its arms and `polish`
+/// timings of polish a transfer (TaskOptions::polish). The search compares its tries unpolished: on the 29 scenes
+/// of benchmarks/motion_quality.py that is 8 to 16 times faster than polishing every try, for 0.4 % more motion.
+/// Keeps `searched` where that solve fails; the result carries its attempts and arm search report.
+TaskResult polishSearchedArms(const std::shared_ptr<const RobotModel>& robot, const Scenario& scenario,
+                              const SelfCollisionMatrix& self_collision, const TaskOptions& solved_with, int polish,
+                              TaskResult searched);
+
 }  // namespace puma_blocks

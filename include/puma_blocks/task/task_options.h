@@ -67,7 +67,9 @@ struct TaskOptions {
   /// place (or two of them) and keeps a change where the executed motion is shorter (searchArms in task/arm_search.h).
   int arm_search = 0;
   /// Timings each transfer's polish may spend (polishForTime in task/time_polish.h; 0: no polish): its vertices
-  /// are moved to where the blended motion is fastest. 400 takes seed-5 from 66.2 to 63.9 s for about 0.15 s more, 1,000 to 63.6 s.
+  /// are moved to where the blended motion is fastest. 400 takes seed-5 from 66.2 to 63.9 s for about 0.15 s more,
+  /// 1,000 to 63.6 s. With arm_search the tries are solved without it, and the arms kept are solved again with it
+  /// (polishSearchedArms).
   int polish = 0;
   bool return_home = true;           ///< end with a transfer back to the start configuration
   KinematicLimits limits;            ///< joint velocity / acceleration limits for timing
