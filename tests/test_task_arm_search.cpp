@@ -2,7 +2,9 @@
 // keeping what shortens the motion) shortens the motion beside the wall, stays sound, is written out, and gives
 // the same trajectory with any number of threads.
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -11,6 +13,7 @@
 #include "puma_blocks/io/solution_writer.h"
 #include "puma_blocks/model/inverse_kinematics.h"
 #include "test_task_support.h"
+#include "trajectory_test_support.h"
 
 namespace puma_blocks {
 namespace {
@@ -72,33 +75,35 @@ TEST(ArmSearch, ShortensTheMotionBesideTheWallAndStaysSound) {
   }
 }
 
+// Seed-4 with a 30-solve arm search, solved as `first` and then as `second` set its options.
+std::pair<TaskResult, TaskResult> searchedTwice(Fixture& f, const std::function<void(TaskOptions&)>& first,
+                                                const std::function<void(TaskOptions&)>& second) {
+  f.options.arm_search = 30;
+  first(f.options);
+  TaskResult a = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  second(f.options);
+  TaskResult b = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  EXPECT_TRUE(a.solved && b.solved) << a.failure << b.failure;
+  return {std::move(a), std::move(b)};
+}
+
 TEST(ArmSearch, TheSameTrajectoryWithAnyNumberOfThreads) {
   Fixture f = load("seed-4-one-stack");
-  f.options.arm_search = 30;
-  f.options.threads = 1;
-  const TaskResult one = solveTask(f.robot, f.scenario, f.matrix, f.options);
-  f.options.threads = 2;
-  const TaskResult two = solveTask(f.robot, f.scenario, f.matrix, f.options);
-  ASSERT_TRUE(one.solved && two.solved) << one.failure << two.failure;
+  const auto [one, two] =
+      searchedTwice(f, [](TaskOptions& o) { o.threads = 1; }, [](TaskOptions& o) { o.threads = 2; });
+  ASSERT_TRUE(one.solved && two.solved);
   EXPECT_EQ(one.arm_search.solves, two.arm_search.solves);
   EXPECT_GE(one.arm_search.changes, 1) << "measured: 2 changes, 43.5 s -> 40.9 s";
   EXPECT_EQ(one.arm_search.changes, two.arm_search.changes);
-  ASSERT_EQ(one.trajectory.points.size(), two.trajectory.points.size());
-  for (std::size_t i = 0; i < one.trajectory.points.size(); ++i) {
-    ASSERT_EQ(one.trajectory.points[i].t, two.trajectory.points[i].t) << i;
-    ASSERT_EQ(one.trajectory.points[i].q, two.trajectory.points[i].q) << i;
-  }
+  test::expectSameTiming(two.trajectory, one.trajectory);
 }
 
 // With the polish, the search compares its tries unpolished and the arms it keeps are solved again polished: the
 // same arms and changes as the search alone, the trajectory of a solve with those arms and the polish, and shorter.
 TEST(ArmSearch, WithThePolishTheArmsKeptArePolished) {
   Fixture f = load("seed-4-one-stack");
-  f.options.arm_search = 30;
-  const TaskResult searched = solveTask(f.robot, f.scenario, f.matrix, f.options);
-  f.options.polish = 200;
-  const TaskResult polished = solveTask(f.robot, f.scenario, f.matrix, f.options);
-  ASSERT_TRUE(searched.solved && polished.solved) << searched.failure << polished.failure;
+  const auto [searched, polished] = searchedTwice(f, [](TaskOptions&) {}, [](TaskOptions& o) { o.polish = 200; });
+  ASSERT_TRUE(searched.solved && polished.solved);
   EXPECT_EQ(polished.arm_search.solves, searched.arm_search.solves);
   EXPECT_EQ(polished.arm_search.changes, searched.arm_search.changes);
   EXPECT_DOUBLE_EQ(polished.arm_search.initial_duration_s, searched.arm_search.initial_duration_s);
@@ -116,11 +121,7 @@ TEST(ArmSearch, WithThePolishTheArmsKeptArePolished) {
   for (const MoveRecord& m : searched.moves) direct.options.arms.push_back(m.arms);
   const TaskResult same = solveTask(direct.robot, direct.scenario, direct.matrix, direct.options);
   ASSERT_TRUE(same.solved) << same.failure;
-  ASSERT_EQ(same.trajectory.points.size(), polished.trajectory.points.size());
-  for (std::size_t i = 0; i < same.trajectory.points.size(); ++i) {
-    ASSERT_EQ(same.trajectory.points[i].t, polished.trajectory.points[i].t) << i;
-    ASSERT_EQ(same.trajectory.points[i].q, polished.trajectory.points[i].q) << i;
-  }
+  test::expectSameTiming(polished.trajectory, same.trajectory);
 }
 
 TEST(ArmSearch, NoneWithoutABudget) {

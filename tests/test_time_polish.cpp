@@ -4,6 +4,7 @@
 // the same path. Through the task, seed-5 with the polish is faster and passes every check a solve must.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "puma_blocks/task/trajectory_recheck.h"
 #include "test_collision_support.h"
 #include "test_task_support.h"
+#include "trajectory_test_support.h"
 
 namespace puma_blocks {
 namespace {
@@ -146,11 +148,8 @@ TEST(Concurrency, ThePolishedSolveIsTheSameOnAnyNumberOfThreads) {
     runs.push_back(r.trajectory);
   }
   for (std::size_t k = 1; k < runs.size(); ++k) {
-    ASSERT_EQ(runs[k].points.size(), runs[0].points.size()) << "threads " << k + 1;
-    for (std::size_t i = 0; i < runs[0].points.size(); ++i) {
-      ASSERT_EQ(runs[k].points[i].t, runs[0].points[i].t);
-      ASSERT_EQ(runs[k].points[i].q, runs[0].points[i].q);
-    }
+    SCOPED_TRACE("threads " + std::to_string(k + 1));
+    test::expectSameTiming(runs[k], runs[0]);
   }
 }
 
