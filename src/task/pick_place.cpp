@@ -475,9 +475,10 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   // The planner checks states max_step of motion apart, so between two of them a point comes at most
   // max_step / 2 closer to anything than it is at the nearer one: planned with that padding, the path is free
   // on the unpadded scene everywhere in between (the final re-check's scene, m.checker).
-  m.planning_checker = makeChecker(context, world, transferPadding(context), grasp_zone, 0.5 * plan.max_step,
-                                   0.5 * plan.max_step);
-  const PlanResult r = planMotion(m.planning_checker, q, goal, plan);
+  const auto padded = makeChecker(context, world, transferPadding(context), grasp_zone, 0.5 * plan.max_step,
+                                  0.5 * plan.max_step);
+  const PlanResult r = planMotion(padded, q, goal, plan);
+  if (context.options->polish > 0) m.planning_checker = padded;  // kept for the polish alone
   ok = r.solved();
   m.record.kind = kind;
   m.record.planner = plan.planner;

@@ -51,7 +51,8 @@ struct PlannedMotion {
   /// Transfers: the same scene without the margin and without the blocks in the grasp zone, on which clearances
   /// are measured (null for tool lines, measured on `checker`).
   std::shared_ptr<const CollisionChecker> clearance_checker;
-  /// Transfers: the padded scene the path was planned on, on which the polish (TaskOptions::polish) checks it.
+  /// Transfers with TaskOptions::polish: the padded scene the path was planned on, on which the polish checks it
+  /// (null otherwise).
   std::shared_ptr<const CollisionChecker> planning_checker;
   std::vector<JointVector> waypoints;  ///< the path's vertices (a tool line: its two ends)
   /// Tool lines: the straight zone (TaskOptions::straight_height) by the grasp or release, as configurations from

@@ -28,13 +28,14 @@ struct TimePolishResult {
 };
 
 /// \brief Shortens the time of a transfer: a pattern search moves `path`'s interior vertices (first and last
-/// kept) a step at a time, in one joint or in two of the first three, and keeps each move that shortens the blended duration of the span
-/// `before` + path + `after` (timeParameterize with `timing`; at rest at the span's two ends) and whose two edges
-/// and the blend arcs it changed are valid motions on `si`. `before` and `after` (linear segments, or empty) are
-/// what the transfer is timed with: the tool lines it runs on from and into. Deterministic.
+/// kept) a step at a time, in one joint or in two of the first three, and keeps each move that shortens the
+/// blended duration of the span `before` + path + `after` (timeParameterize with `timing`; at rest at the span's
+/// two ends) and whose two edges and the blend arcs it changed are valid motions on `si`. `before` and `after`
+/// (linear segments, or empty) are what the transfer is timed with: the tool lines it runs on from and into.
+/// Deterministic.
 TimePolishResult polishForTime(const ompl::base::SpaceInformation& si, std::vector<JointVector>& path,
-                     const std::vector<PathSegment>& before, const std::vector<PathSegment>& after,
-                     const KinematicLimits& limits, const TimingOptions& timing,
-                     const TimePolishOptions& options = TimePolishOptions{});
+                               const std::vector<PathSegment>& before, const std::vector<PathSegment>& after,
+                               const KinematicLimits& limits, const TimingOptions& timing,
+                               const TimePolishOptions& options = TimePolishOptions{});
 
 }  // namespace puma_blocks
