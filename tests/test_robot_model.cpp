@@ -181,6 +181,29 @@ TEST(RobotModelRejects, BrokenUtf8BeforeTheParserSeesIt) {
   EXPECT_NO_THROW(RobotModel::fromUrdfString(commented, "commented.urdf"));
 }
 
+// urdfdom passes an unknown element's name to printf as a format: "%n" in it crashed the fuzzer's URDF target.
+// A '%' outside comments is refused first, by line and column; in a comment it is harmless and loads.
+TEST(RobotModelRejects, APercentOutsideCommentsBeforeTheParserSeesIt) {
+  const std::string shipped = shippedText();
+  const std::size_t robot = shipped.find("<robot");
+  ASSERT_NE(robot, std::string::npos);
+  const std::size_t body = shipped.find('>', robot) + 1;
+  const std::string bad = shipped.substr(0, body) + "\n<d%namirobot/>" + shipped.substr(body);
+  try {
+    RobotModel::fromUrdfString(bad, "percent.urdf");
+    FAIL() << "handed a '%' to urdfdom";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("percent.urdf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("has a '%' at line"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("column 3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(RobotModel::fromUrdfString(shipped.substr(0, body) + "<link name=\"a%sb\"/>" + shipped.substr(body),
+                                          "name.urdf"),
+               InputError);
+  const std::string commented = shipped.substr(0, robot) + "<!-- 100% of the Puma's links -->\n" + shipped.substr(robot);
+  EXPECT_NO_THROW(RobotModel::fromUrdfString(commented, "commented.urdf"));
+}
+
 TEST(RobotModelRejects, RevoluteJointWithoutLimit) {
   const std::string text = shippedText();
   const std::string j3 = element(text, "<joint name=\"j3\"", "</joint>");

@@ -17,6 +17,35 @@ namespace puma_blocks {
 
 namespace {
 
+// urdfdom 3.0 hands some texts of the file (an unknown element's name among them) to console_bridge as the printf
+// format of its messages: a '%' there is read as a conversion, and "%n" writes through a stray pointer (the
+// fuzzer's crash, tests/fuzz/corpus_urdf/regression-percent-in-element-name.urdf). No '%' may reach it outside a
+// comment, which it does not read.
+void rejectPercentOutsideComments(const std::string& xml, const std::string& source) {
+  std::size_t line = 1, line_start = 0;
+  for (std::size_t i = 0; i < xml.size(); ++i) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      const std::size_t end = xml.find("-->", i + 4);
+      if (end == std::string::npos) return;  // an unclosed comment: the parser reports it
+      for (std::size_t k = i; k < end; ++k)
+        if (xml[k] == '\n') {
+          ++line;
+          line_start = k + 1;
+        }
+      i = end + 2;
+      continue;
+    }
+    if (xml[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    } else if (xml[i] == '%') {
+      throw InputError(source, "", "has a '%' at line " + std::to_string(line) + ", column " +
+                                       std::to_string(i - line_start + 1) +
+                                       ": expected none outside comments (urdfdom would read it as a printf format)");
+    }
+  }
+}
+
 Pose toPose(const urdf::Pose& p) {
   Pose t = Pose::Identity();
   t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
@@ -275,6 +304,7 @@ class RobotModelBuilder {
 RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& source) {
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(source, "", "is empty; expected URDF XML");
   requireText(xml, source, "a URDF text file");
+  rejectPercentOutsideComments(xml, source);
   urdf::ModelInterfaceSharedPtr urdf;
   std::string reason;
   {
