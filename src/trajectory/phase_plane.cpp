@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "joint_vector_math.h"
@@ -77,29 +78,52 @@ std::size_t halfPlanes(const Interval& iv, double x1_max, const JointVector& a, 
 // The largest x0 in [0, cap] for which some u satisfies every half-plane, given that x0 = 0 does (with u = 0).
 // Feasibility fails first where an upper bound on u, (gamma - alpha x) / beta with beta > 0, meets a lower bound
 // (beta < 0), or where a constraint without u bounds x directly: the smallest such crossing above 0.
+//
+// The pairs are the timing's innermost loop (about 13 x 13 an interval; a third of a blended timing when each pair
+// had a branch). The lower bounds are laid out in columns two wide, SSE2's width and x86-64's baseline (wider
+// vectors without AVX go through the stack, slower than scalar code), each lane keeping a minimum of its own: no
+// branch, a division for two pairs. A minimum is the same whatever the order of its values (the zero returned is
+// always +0), so the answers are those of the pair-by-pair loop.
 double largestFeasibleStart(const HalfPlane* h, std::size_t n, double cap) {
-  // The lower bounds on u, gathered once (the pairs are tested in the same order as before: the same minimum).
-  std::size_t lower[4 * kDof + 2];
+  constexpr std::size_t kLanes = 2;
+  typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));  // GCC's and Clang's vectors
+  constexpr std::size_t kMax = 4 * kDof + 2;
+  constexpr std::size_t kPadded = (kMax + kLanes - 1) / kLanes * kLanes;
+  // A padding column has slope 0: never a crossing.
+  alignas(16) double la[kPadded] = {}, lb[kPadded] = {}, lg[kPadded] = {};
   std::size_t lowers = 0;
-  for (std::size_t j = 0; j < n; ++j)
-    if (h[j].beta < -kNegligibleDerivative) lower[lowers++] = j;
   double best = cap;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (std::abs(h[i].beta) <= kNegligibleDerivative) {
-      if (h[i].alpha > 0.0) best = std::min(best, h[i].gamma / h[i].alpha);
-      continue;
-    }
-    if (h[i].beta < 0.0) continue;
-    // upper_i(x) = (gamma_i - alpha_i x) / beta_i >= lower_j(x) = (gamma_j - alpha_j x) / beta_j, beta_j < 0:
-    // multiplied by beta_i (-beta_j) > 0: (gamma_i - alpha_i x)(-beta_j) >= (gamma_j - alpha_j x) beta_i.
-    for (std::size_t k = 0; k < lowers; ++k) {
-      const HalfPlane& lo = h[lower[k]];
-      const double slope = lo.alpha * h[i].beta - h[i].alpha * lo.beta;  // x coefficient, must keep <= rhs
-      const double rhs = h[i].gamma * -lo.beta + lo.gamma * h[i].beta;
-      if (slope > 0.0) best = std::min(best, rhs / slope);
+  for (std::size_t j = 0; j < n; ++j) {
+    if (h[j].beta < -kNegligibleDerivative) {
+      la[lowers] = h[j].alpha;
+      lb[lowers] = h[j].beta;
+      lg[lowers] = h[j].gamma;
+      ++lowers;
+    } else if (std::abs(h[j].beta) <= kNegligibleDerivative && h[j].alpha > 0.0) {
+      best = std::min(best, h[j].gamma / h[j].alpha);
     }
   }
-  return std::max(best, 0.0);
+  const std::size_t columns = (lowers + kLanes - 1) / kLanes * kLanes;
+  const Lanes inf = {kInf, kInf}, zero = {0.0, 0.0};
+  Lanes lane_best = {best, best};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(h[i].beta > kNegligibleDerivative)) continue;
+    const Lanes ua = zero + h[i].alpha, ub = zero + h[i].beta, ug = zero + h[i].gamma;
+    for (std::size_t k = 0; k < columns; k += kLanes) {
+      Lanes a, b, g;
+      std::memcpy(&a, la + k, sizeof a);
+      std::memcpy(&b, lb + k, sizeof b);
+      std::memcpy(&g, lg + k, sizeof g);
+      // upper_i(x) = (gamma_i - alpha_i x) / beta_i >= lower_k(x) = (gamma_k - alpha_k x) / beta_k, beta_k < 0:
+      // multiplied by beta_i (-beta_k) > 0: (gamma_i - alpha_i x)(-beta_k) >= (gamma_k - alpha_k x) beta_i.
+      const Lanes slope = a * ub - ua * b;  // x coefficient, must keep <= rhs
+      const Lanes rhs = ug * -b + g * ub;
+      const Lanes crossing = slope > 0.0 ? rhs / slope : inf;
+      lane_best = crossing < lane_best ? crossing : lane_best;
+    }
+  }
+  for (std::size_t l = 0; l < kLanes; ++l) best = std::min(best, lane_best[l]);
+  return best > 0.0 ? best : 0.0;
 }
 
 // The largest x at the start of `iv` from which its end can be reached at x1 <= x1_max.
