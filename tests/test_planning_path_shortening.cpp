@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include "puma_blocks/planning/motion_planner.h"
 #include "puma_blocks/planning/partial_shortcut.h"
 #include "puma_blocks/planning/planning_setup.h"
+#include "puma_blocks/planning/seed_sequence.h"
 #include "puma_blocks/planning/via_point_search.h"
 #include "test_collision_support.h"
 
@@ -221,6 +223,50 @@ TEST(PathShortening, MoreAttemptsNeverGiveALongerPath) {
     EXPECT_LE(three.path_length, one.path_length + 1e-12) << "seed " << seed;
     EXPECT_EQ(three.attempts, 3);
   }
+}
+
+// Attempts are compared by PlanOptions::path_cost when one is given, each finished (partial shortcuts included):
+// the path kept is the one the single run of the cheapest attempt's seed gives, the first of equals. Checked with
+// the length and with a cost that prefers long paths, so that the two choices differ in some seed.
+TEST(PathShortening, AttemptsKeepThePathOfLeastCost) {
+  const auto checker = seedScene();
+  const JointVector from = testing_support::aboveBlocks(), to = testing_support::aboveDestination();
+  constexpr int kAttempts = 4;
+  int differ = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    PlanOptions o;
+    o.seed = seed;
+    o.interpolate = false;
+    o.direct_first = true;
+    o.via_points = 120;
+    o.partial_shortcuts = 20;
+    std::vector<PlanResult> singles;
+    for (int k = 0; k < kAttempts; ++k) {
+      PlanOptions one = o;
+      one.seed = k == 0 ? seed : deriveSeed(seed, static_cast<std::uint64_t>(k));
+      one.direct_first = k == 0;
+      singles.push_back(planMotion(checker, from, to, one));
+      ASSERT_TRUE(singles.back().solved()) << "seed " << seed << " attempt " << k;
+    }
+    std::vector<std::size_t> chosen;
+    for (const auto& cost : {std::function<double(const std::vector<JointVector>&)>{},
+                             std::function<double(const std::vector<JointVector>&)>(
+                                 [](const std::vector<JointVector>& path) { return -pathLength(path); })}) {
+      std::size_t expected = 0;
+      const auto value = [&](const PlanResult& r) { return cost ? cost(r.waypoints) : r.path_length; };
+      for (std::size_t k = 1; k < singles.size(); ++k)
+        if (value(singles[k]) < value(singles[expected])) expected = k;
+      o.attempts = kAttempts;
+      o.path_cost = cost;
+      const PlanResult all = planMotion(checker, from, to, o);
+      ASSERT_TRUE(all.solved());
+      EXPECT_EQ(all.attempts, kAttempts);
+      EXPECT_EQ(all.waypoints, singles[expected].waypoints) << "seed " << seed << ": attempt " << expected << " expected";
+      chosen.push_back(expected);
+    }
+    differ += chosen[0] != chosen[1];
+  }
+  EXPECT_GT(differ, 0) << "the two costs chose alike in every seed: the test does not tell them apart";
 }
 
 }  // namespace

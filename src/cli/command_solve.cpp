@@ -120,8 +120,9 @@ void removeCreatedFolders(const std::filesystem::path& created) {
   std::filesystem::remove_all(created, ec);
 }
 
-/// Planner runs per transfer by default. On the seed's five-block scene two runs gave a trajectory under 1 %
-/// shorter than one run (89.6 s against 90.3 s) for 2.4 times the planning: more attempts are an option.
+/// Planner runs per transfer by default. Kept by their blended time, 2, 4 and 8 runs take the 29 scenes of
+/// benchmarks/motion_quality.py from 1,481 s of motion to 1,452, 1,432 and 1,420 s (seed-5: 66.2 to 66.1, 65.9
+/// and 65.0 s) for 1.4, 2.2 and 4 times the planning: more attempts are an option.
 constexpr int kSolveAttempts = 1;
 
 TimingOptions timingFrom(const po::variables_map& vm) {
@@ -152,7 +153,7 @@ int runSolve(const std::vector<std::string>& args) {
       ("seed", po::value<std::uint64_t>(), "random seed (default: the scenario's)")
       ("checker", po::value<std::string>()->default_value("spheres"), kCheckerHelp)
       ("attempts", po::value<int>()->default_value(kSolveAttempts),
-       "planner runs per transfer, each simplified, the shortest path kept")
+       "planner runs per transfer, each simplified, the fastest kept (timed blended into the tool lines it joins)")
       ("timing", po::value<std::string>()->default_value("blend"),
        "blend: stop only at the start, each grasp and release, and the end, corners rounded; stop: rest-to-rest "
        "at every waypoint (the old timing, for comparison)")

@@ -283,20 +283,29 @@ PlanResult planMotion(std::shared_ptr<const CollisionChecker> checker, const Joi
   }
 
   const std::vector<std::uint64_t> seeds = attemptSeeds(options);
+  const auto cost = [&](const PlanResult& r) {
+    return options.path_cost ? options.path_cost(r.waypoints) : r.path_length;
+  };
   PlanningSetup best;
+  double best_cost = 0.0;
   for (std::size_t attempt = 0; attempt < seeds.size(); ++attempt) {
     PlanOptions one = options;
     one.seed = seeds[attempt];
     PlanningSetup setup;
     PlanResult r = planOnce(checker, from, to, one, attempt == 0 && options.direct_first, setup);
-    const bool better = r.solved() && (!result.solved() || r.path_length < result.path_length);
+    // Each attempt is compared finished: the partial shortcuts change a path's time more than its length.
+    if (r.solved() && !r.direct && options.simplify && options.partial_shortcuts > 0) partiallyShortcut(setup, one, r);
     const bool first = attempt == 0;
+    // Costed only when there is something to compare with: one attempt stays one planner run.
+    const double r_cost = r.solved() && seeds.size() > 1 ? cost(r) : 0.0;
+    const bool better = r.solved() && (!result.solved() || r_cost < best_cost);
     const double planning = result.planning_time + r.planning_time, simplifying = result.simplify_time + r.simplify_time;
     const std::uint64_t checks = result.validity_checks + r.validity_checks, motions = result.motion_checks + r.motion_checks,
                         queries = result.displacement_queries + r.displacement_queries;
     if (first || better) {
       result = std::move(r);
       best = std::move(setup);
+      best_cost = r_cost;
     }
     result.planning_time = planning;
     result.simplify_time = simplifying;
@@ -307,8 +316,6 @@ PlanResult planMotion(std::shared_ptr<const CollisionChecker> checker, const Joi
     // The straight line is the shortest path there is; an interrupted or failed first attempt ends the search.
     if (result.direct || cancelRequested() || !result.solved()) break;
   }
-  if (result.solved() && !result.direct && options.simplify && options.partial_shortcuts > 0)
-    partiallyShortcut(best, options, result);
   return result;
 }
 

@@ -324,6 +324,27 @@ std::string toolDescription(GraspKind kind, const std::string& approach) {
   }
 }
 
+// The chord of a tool line that a transfer is timed with: the last of the line it starts from, the first of the
+// one it runs into. One chord carries the speed the transfer starts or ends with; the whole line would only make
+// every timing of the polish dearer for the same path (seed-5, polished a joint at a time with 400 timings a
+// transfer: 64.10 s of motion with one chord, 64.16 s with the whole lines, 64.84 s with neither).
+std::vector<PathSegment> firstChord(const PlannedMotion& line) {
+  return line.segments.empty() ? std::vector<PathSegment>{} : std::vector<PathSegment>{line.segments.front()};
+}
+
+std::vector<PathSegment> lastChord(const PlannedMotion& line) {
+  return line.segments.empty() ? std::vector<PathSegment>{} : std::vector<PathSegment>{line.segments.back()};
+}
+
+// The chord a transfer's attempts are timed with (planTransfer's `before` and `after`): the first or the last of
+// the tool lines it runs into or from; none when there is a single attempt, as there is nothing to compare.
+std::vector<PathSegment> attemptChord(const TaskContext& c, const std::vector<ToolLine>& lines, MotionKind kind,
+                                      int move, bool first) {
+  if (c.options->plan.attempts <= 1) return {};
+  const PlannedMotion line = toolMotion(c.robot, lines, nullptr, kind, move, *c.options);
+  return first ? firstChord(line) : lastChord(line);
+}
+
 // A pick and a place with the transfers to them.
 struct ArmChoice {
   const CheckedGrasp* pick;
@@ -333,13 +354,14 @@ struct ArmChoice {
   double seconds;  // the two transfers timed alone, rest to rest
 };
 
-double restToRestSeconds(const PlannedMotion& m, const TaskOptions& o) {
-  std::vector<PathSegment> segments = m.segments;
+double restToRestSeconds(std::vector<PathSegment> segments, const TaskOptions& o) {
   segments.back().rest_at_end = true;
   TimingOptions timing = o.timing;
   timing.dt = std::max(timing.dt, 0.1);  // only the duration is read
   return timeParameterize(segments, o.limits, timing).duration();
 }
+
+double restToRestSeconds(const PlannedMotion& m, const TaskOptions& o) { return restToRestSeconds(m.segments, o); }
 
 // TaskOptions::compare_arms: up to three more transfers a move, the fastest pair kept (the first found wins ties).
 ArmChoice fasterArms(TaskContext& c, const WorldState& world, const WorldState& held, const JointVector& q,
@@ -358,7 +380,8 @@ ArmChoice fasterArms(TaskContext& c, const WorldState& world, const WorldState& 
     PlannedMotion to_pick;
     double to_pick_s = 0.0;
     if (pick != first_pick) {
-      to_pick = planTransfer(c, world, q, pick->grasp.q_above, MotionKind::TransferToPick, move.index, ok, pick_zone);
+      to_pick = planTransfer(c, world, q, pick->grasp.q_above, MotionKind::TransferToPick, move.index, ok, pick_zone, {},
+                             attemptChord(c, pick->lines.in, MotionKind::Descend, move.index, true));
       plan.planning_s += to_pick.record.planning_time_s;
       if (!ok) continue;
       to_pick_s = restToRestSeconds(to_pick, *c.options);
@@ -366,7 +389,9 @@ ArmChoice fasterArms(TaskContext& c, const WorldState& world, const WorldState& 
     for (const CheckedGrasp* place : {first_place, other_place}) {
       if (!place || (pick == first_pick && place == first_place)) continue;
       PlannedMotion carry =
-          planTransfer(c, held, pick->lines.departure(), place->grasp.q_above, MotionKind::TransferToPlace, move.index, ok, {});
+          planTransfer(c, held, pick->lines.departure(), place->grasp.q_above, MotionKind::TransferToPlace, move.index, ok, {},
+                       attemptChord(c, pick->lines.out, MotionKind::Lift, move.index, false),
+                       attemptChord(c, place->lines.in, MotionKind::Lower, move.index, true));
       plan.planning_s += carry.record.planning_time_s;
       if (!ok) continue;
       const PlannedMotion& reach = pick == first_pick ? best.to_pick : to_pick;
@@ -403,18 +428,6 @@ std::vector<PathSegment> transferSegments(const std::vector<JointVector>& waypoi
   // Blended, a transfer runs on into the tool line that follows it; only the return home ends at rest.
   if (options.timing.blend && kind != MotionKind::Home) segments.back().rest_at_end = false;
   return segments;
-}
-
-// The chord of a tool line that a transfer is timed with: the last of the line it starts from, the first of the
-// one it runs into. One chord carries the speed the transfer starts or ends with; the whole line would only make
-// every timing of the polish dearer for the same path (seed-5, polished a joint at a time with 400 timings a
-// transfer: 64.10 s of motion with one chord, 64.16 s with the whole lines, 64.84 s with neither).
-std::vector<PathSegment> firstChord(const PlannedMotion& line) {
-  return line.segments.empty() ? std::vector<PathSegment>{} : std::vector<PathSegment>{line.segments.front()};
-}
-
-std::vector<PathSegment> lastChord(const PlannedMotion& line) {
-  return line.segments.empty() ? std::vector<PathSegment>{} : std::vector<PathSegment>{line.segments.back()};
 }
 
 // The two transfers of a planned move polished side by side: each times its own span, so the answers do not
@@ -455,7 +468,8 @@ void polishTransfer(const TaskContext& c, PlannedMotion& m, const std::vector<Pa
 
 PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const JointVector& q,
                            const JointVector& goal, MotionKind kind, int move, bool& ok,
-                           const std::vector<int>& grasp_zone) {
+                           const std::vector<int>& grasp_zone, const std::vector<PathSegment>& before,
+                           const std::vector<PathSegment>& after) {
   PlannedMotion m;
   const double margin = context.margin;
   m.checker = makeChecker(context, world, margin, grasp_zone, 0.0);
@@ -472,6 +486,16 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   plan.partial_shortcuts = kTransferPartialShortcuts;
   plan.via_points = context.options->planner_only ? 0 : kTransferViaPoints;
   plan.threads = viaPointThreads(*context.options);  // the timing and the re-check work on the waypoints and the timed trajectory
+  // Several attempts are compared by the time the arm takes, as the polish times a transfer, not by their length
+  // in joint space: the shortest path is often not the fastest (seed-5: four attempts kept by length take 1.0 s
+  // longer than one).
+  const TaskOptions& options = *context.options;
+  plan.path_cost = [&options, &before, &after, kind, move](const std::vector<JointVector>& waypoints) {
+    std::vector<PathSegment> span = before;
+    for (PathSegment& s : transferSegments(waypoints, kind, move, options)) span.push_back(std::move(s));
+    span.insert(span.end(), after.begin(), after.end());
+    return restToRestSeconds(std::move(span), options);
+  };
   // The planner checks states max_step of motion apart, so between two of them a point comes at most
   // max_step / 2 closer to anything than it is at the nearer one: planned with that padding, the path is free
   // on the unpadded scene everywhere in between (the final re-check's scene, m.checker).
@@ -569,8 +593,8 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
   for (std::size_t i = 0; const CheckedGrasp* next_pick = picks.inTurn(i, arms.pick); ++i) {
     const CheckedGrasp& pick = *next_pick;
     bool ok = false;
-    PlannedMotion to_pick =
-        planTransfer(c, world, q, pick.grasp.q_above, MotionKind::TransferToPick, move.index, ok, pick_zone);
+    PlannedMotion to_pick = planTransfer(c, world, q, pick.grasp.q_above, MotionKind::TransferToPick, move.index, ok,
+                                         pick_zone, {}, attemptChord(c, pick.lines.in, MotionKind::Descend, move.index, true));
     plan.planning_s += to_pick.record.planning_time_s;
     if (!ok) {
       last_failure = "transfer to the pre-grasp of '" + name + "': " + to_pick.record.planner + " " +
@@ -581,7 +605,8 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
     for (std::size_t k = 0; const CheckedGrasp* next_place = places->inTurn(k, arms.place); ++k) {
       const CheckedGrasp& place = *next_place;
       PlannedMotion carry = planTransfer(c, held, pick.lines.departure(), place.grasp.q_above, MotionKind::TransferToPlace,
-                                         move.index, ok, {});
+                                         move.index, ok, {}, attemptChord(c, pick.lines.out, MotionKind::Lift, move.index, false),
+                                         attemptChord(c, place.lines.in, MotionKind::Lower, move.index, true));
       plan.planning_s += carry.record.planning_time_s;
       if (!ok) {
         last_failure = "transfer of '" + name + "' to its pre-place pose: " + carry.record.planner + " " +

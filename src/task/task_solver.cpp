@@ -399,17 +399,18 @@ TaskResult TaskRun::run() {
     std::vector<int> zone;
     if (context_.last_released >= 0) zone.push_back(context_.last_released);
     PlannedMotion home;
+    // The way home starts from the last retreat's top, moving: it is timed with that line's last chord.
+    std::vector<PathSegment> from_retreat;
+    if (!motions_.empty() && !motions_.back().segments.empty()) from_retreat = {motions_.back().segments.back()};
     for (double margin : {options_.margin, 0.5 * options_.margin, 0.0}) {
       context_.margin = margin;
-      home = planTransfer(context_, world_, q, startConfiguration(), MotionKind::Home, -1, home_ok, zone);
+      home = planTransfer(context_, world_, q, startConfiguration(), MotionKind::Home, -1, home_ok, zone, from_retreat);
       result_.timing.planning_s += home.record.planning_time_s;
       result_.home_margin = margin;
       if (home_ok || options_.strict_margin || options_.margin == 0.0) break;
     }
-    if (home_ok && !motions_.empty() && !motions_.back().segments.empty()) {
-      // The way home starts from the last retreat's top, moving: it is timed with that line's last chord.
-      const std::vector<PathSegment>& retreat = motions_.back().segments;
-      polishTransfer(context_, home, {retreat.back()}, {});
+    if (home_ok && !from_retreat.empty()) {
+      polishTransfer(context_, home, from_retreat, {});
       result_.timing.planning_s += home.record.polish_time_s;
     }
     context_.margin = options_.margin;

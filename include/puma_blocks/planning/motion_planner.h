@@ -2,6 +2,7 @@
 // Planning one joint-space motion with any OMPL geometric planner, on one scene.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -37,9 +38,12 @@ struct PlanOptions {
   bool interpolate = true;                     ///< fill PlanResult::dense (callers that need only the waypoints skip it)
   double max_step = 0.005;                     ///< metres any point may move between two checked states
   std::uint64_t seed = 1;                      ///< the run is a function of this seed
-  /// Planner runs, each simplified, the shortest path kept (>= 1). The first is seeded with `seed`, the k-th
-  /// with deriveSeed(seed, k); each has the whole time_limit. More attempts: shorter paths, longer planning.
+  /// Planner runs, each simplified, the path of least `path_cost` kept (>= 1). The first is seeded with `seed`,
+  /// the k-th with deriveSeed(seed, k); each has the whole time_limit. More attempts: better paths, longer planning.
   int attempts = 1;
+  /// What the attempts are compared by, lower is better (the first attempt wins ties); empty: the joint-space
+  /// length (pathLength). Called on the simplified waypoints, start and goal included, from the planning thread.
+  std::function<double(const std::vector<JointVector>&)> path_cost;
   /// Try the straight joint-space motion first (checked like any edge); when it is free it is the path.
   bool direct_first = false;
   /// Partial shortcuts (one joint at a time, partial_shortcut.h) tried after OMPL's simplification, then

@@ -93,9 +93,12 @@ MovePlan planPickPlace(TaskContext& context, const WorldState& world, const Join
 
 /// \brief A planned transfer (no grasp change) from q to goal on `world`, keeping TaskContext::margin from
 /// everything but the blocks in `grasp_zone` (the ones it starts or ends above). Also used for the return home.
+/// With several planner attempts (PlanOptions::attempts) the fastest path is kept: each is timed blended from
+/// rest to rest between `before` and `after`, the chords of the tool lines it runs from and into (or nothing).
 PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const JointVector& q,
                            const JointVector& goal, MotionKind kind, int move, bool& ok,
-                           const std::vector<int>& grasp_zone);
+                           const std::vector<int>& grasp_zone, const std::vector<PathSegment>& before = {},
+                           const std::vector<PathSegment>& after = {});
 
 /// \brief With TaskOptions::polish, moves a planned transfer's vertices to where its blended timing, between the
 /// tool-line chords `before` and `after`, is shortest (polishForTime, on the padded scene it was planned on), and
