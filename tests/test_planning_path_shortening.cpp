@@ -153,6 +153,47 @@ TEST(Concurrency, ViaPointSearchFindsTheSamePathOnAnyNumberOfThreads) {
   EXPECT_GE(found, 20) << "too few seeds found a via-point path to compare";
 }
 
+// The attempts after the straight motion run side by side (PlanOptions::attempt_threads): the path kept, and what
+// was counted, are those of one thread, with the length and with a cost of the kind solve uses (a timing, called
+// from the workers).
+TEST(Concurrency, AttemptsSideBySideKeepTheSamePath) {
+  const auto checker = seedScene();
+  const JointVector from = testing_support::aboveBlocks(), to = testing_support::aboveDestination();
+  const auto cost = [](const std::vector<JointVector>& path) {
+    double worst = 0.0;  // the slowest joint's travel, a stand-in for a time that is not the length
+    for (std::size_t j = 0; j < kDof; ++j) {
+      double travel = 0.0;
+      for (std::size_t i = 1; i < path.size(); ++i) travel += std::abs(path[i][j] - path[i - 1][j]);
+      worst = std::max(worst, travel);
+    }
+    return worst;
+  };
+  for (std::uint64_t seed = 1; seed <= 3; ++seed)
+    for (const bool by_cost : {false, true}) {
+      PlanOptions o;
+      o.seed = seed;
+      o.checker = StateChecker::Spheres;
+      o.interpolate = false;
+      o.direct_first = true;
+      o.via_points = 120;
+      o.partial_shortcuts = 20;
+      o.attempts = 5;
+      if (by_cost) o.path_cost = cost;
+      const PlanResult one = planMotion(checker, from, to, o);
+      ASSERT_TRUE(one.solved()) << "seed " << seed;
+      for (const unsigned threads : {2u, 4u, 0u}) {
+        PlanOptions many = o;
+        many.attempt_threads = threads;
+        const PlanResult got = planMotion(checker, from, to, many);
+        ASSERT_TRUE(got.solved());
+        EXPECT_EQ(got.waypoints, one.waypoints) << "seed " << seed << ", " << threads << " threads";
+        EXPECT_EQ(got.attempts, one.attempts);
+        EXPECT_EQ(got.validity_checks, one.validity_checks);
+        EXPECT_EQ(got.motion_checks, one.motion_checks);
+      }
+    }
+}
+
 // Each joint's travel along a path, summed over its edges.
 JointVector jointTravel(const std::vector<JointVector>& path) {
   JointVector travel{};

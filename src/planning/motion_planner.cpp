@@ -13,6 +13,7 @@
 
 #include "puma_blocks/common/cancellation.h"
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/common/parallel_for.h"
 #include "puma_blocks/planning/arm_motion_validator.h"
 #include "puma_blocks/planning/arm_validity_checker.h"
 #include "puma_blocks/planning/joint_space.h"
@@ -98,7 +99,8 @@ void countChecks(PlanResult& result, const PlanningSetup& setup) {
 // One planner run (after the endpoint checks): the straight line first if asked, else the planner, then the
 // simplification.
 PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, const JointVector& from,
-                    const JointVector& to, const PlanOptions& options, bool direct_first, PlanningSetup& setup_out) {
+                    const JointVector& to, const PlanOptions& options, bool direct_first, PlanningSetup& setup_out,
+                    bool direct_only = false) {
   PlanResult result;
   const PlanningSetup setup = makePlanningSetup(checker, from, to, options);
   setup_out = setup;
@@ -120,6 +122,11 @@ PlanResult planOnce(const std::shared_ptr<const CollisionChecker>& checker, cons
       result.direct = true;
       result.method = PlanResult::Method::Direct;
       setPath(result, {from, to}, *motion, options.interpolate);
+      countChecks(result, setup);
+      return result;
+    }
+    if (direct_only) {
+      result.message = "the straight motion is blocked";
       countChecks(result, setup);
       return result;
     }
@@ -283,39 +290,74 @@ PlanResult planMotion(std::shared_ptr<const CollisionChecker> checker, const Joi
   }
 
   const std::vector<std::uint64_t> seeds = attemptSeeds(options);
-  const auto cost = [&](const PlanResult& r) {
-    return options.path_cost ? options.path_cost(r.waypoints) : r.path_length;
+  // One finished attempt: planned, simplified and, when it solved, partially shortcut and costed (only when there
+  // is something to compare with: one attempt stays one planner run).
+  struct Attempt {
+    PlanResult result;
+    double cost = 0.0;
+    bool ran = false;
   };
-  PlanningSetup best;
-  double best_cost = 0.0;
-  for (std::size_t attempt = 0; attempt < seeds.size(); ++attempt) {
+  const auto run = [&](std::size_t k) {
     PlanOptions one = options;
-    one.seed = seeds[attempt];
+    one.seed = seeds[k];
     PlanningSetup setup;
-    PlanResult r = planOnce(checker, from, to, one, attempt == 0 && options.direct_first, setup);
+    Attempt a{planOnce(checker, from, to, one, seeds.size() == 1 && options.direct_first, setup), 0.0, true};
     // Each attempt is compared finished: the partial shortcuts change a path's time more than its length.
-    if (r.solved() && !r.direct && options.simplify && options.partial_shortcuts > 0) partiallyShortcut(setup, one, r);
-    const bool first = attempt == 0;
-    // Costed only when there is something to compare with: one attempt stays one planner run.
-    const double r_cost = r.solved() && seeds.size() > 1 ? cost(r) : 0.0;
-    const bool better = r.solved() && (!result.solved() || r_cost < best_cost);
-    const double planning = result.planning_time + r.planning_time, simplifying = result.simplify_time + r.simplify_time;
-    const std::uint64_t checks = result.validity_checks + r.validity_checks, motions = result.motion_checks + r.motion_checks,
-                        queries = result.displacement_queries + r.displacement_queries;
-    if (first || better) {
-      result = std::move(r);
-      best = std::move(setup);
-      best_cost = r_cost;
-    }
-    result.planning_time = planning;
-    result.simplify_time = simplifying;
-    result.validity_checks = checks;
-    result.motion_checks = motions;
-    result.displacement_queries = queries;
-    result.attempts = static_cast<int>(attempt) + 1;
-    // The straight line is the shortest path there is; an interrupted or failed first attempt ends the search.
-    if (result.direct || cancelRequested() || !result.solved()) break;
+    if (a.result.solved() && !a.result.direct && options.simplify && options.partial_shortcuts > 0)
+      partiallyShortcut(setup, one, a.result);
+    if (a.result.solved() && seeds.size() > 1)
+      a.cost = options.path_cost ? options.path_cost(a.result.waypoints) : a.result.path_length;
+    return a;
+  };
+  if (seeds.size() == 1) {
+    result = run(0).result;
+    result.attempts = 1;
+    return result;
   }
+  // Several: the straight motion first (no path is shorter or faster), then every attempt side by side, each
+  // without it. Gathered in order, whichever thread finished first: the first of equal costs is kept, and a
+  // failed attempt leaves the others to solve.
+  PlanResult direct;
+  if (options.direct_first) {
+    PlanningSetup setup;
+    direct = planOnce(checker, from, to, options, true, setup, true);
+    if (direct.solved()) {
+      direct.attempts = 1;
+      return direct;
+    }
+  }
+  std::vector<Attempt> attempts(seeds.size());
+  parallelFor(attempts.size(), options.attempt_threads, [&](std::size_t k) {
+    if (!cancelRequested()) attempts[k] = run(k);
+  });
+  double planning = direct.planning_time, simplifying = 0.0, best_cost = 0.0;
+  std::uint64_t checks = direct.validity_checks, motions = direct.motion_checks, queries = direct.displacement_queries;
+  int ran = 0;
+  bool chosen = false;
+  for (Attempt& a : attempts) {
+    if (!a.ran) continue;  // interrupted before it started
+    ++ran;
+    planning += a.result.planning_time;
+    simplifying += a.result.simplify_time;
+    checks += a.result.validity_checks;
+    motions += a.result.motion_checks;
+    queries += a.result.displacement_queries;
+    if (!chosen || (a.result.solved() && (!result.solved() || a.cost < best_cost))) {
+      result = std::move(a.result);
+      best_cost = a.cost;
+      chosen = true;
+    }
+  }
+  if (!chosen) {
+    result.message = "interrupted";
+    return result;
+  }
+  result.planning_time = planning;
+  result.simplify_time = simplifying;
+  result.validity_checks = checks;
+  result.motion_checks = motions;
+  result.displacement_queries = queries;
+  result.attempts = ran;
   return result;
 }
 

@@ -486,6 +486,7 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   plan.partial_shortcuts = kTransferPartialShortcuts;
   plan.via_points = context.options->planner_only ? 0 : kTransferViaPoints;
   plan.threads = viaPointThreads(*context.options);  // the timing and the re-check work on the waypoints and the timed trajectory
+  plan.attempt_threads = context.options->threads;   // attempts side by side: each on one thread, with its via points
   // Several attempts are compared by the time the arm takes, as the polish times a transfer, not by their length
   // in joint space: the shortest path is often not the fastest (seed-5: four attempts kept by length take 1.0 s
   // longer than one).

@@ -39,11 +39,17 @@ struct PlanOptions {
   double max_step = 0.005;                     ///< metres any point may move between two checked states
   std::uint64_t seed = 1;                      ///< the run is a function of this seed
   /// Planner runs, each simplified, the path of least `path_cost` kept (>= 1). The first is seeded with `seed`,
-  /// the k-th with deriveSeed(seed, k); each has the whole time_limit. More attempts: better paths, longer planning.
+  /// the k-th with deriveSeed(seed, k); each has the whole time_limit. With `direct_first` a free straight motion
+  /// ends the search before any run. A run that fails leaves the others to solve. More attempts: better paths,
+  /// longer planning.
   int attempts = 1;
   /// What the attempts are compared by, lower is better (the first attempt wins ties); empty: the joint-space
-  /// length (pathLength). Called on the simplified waypoints, start and goal included, from the planning thread.
+  /// length (pathLength). Called on the simplified waypoints, start and goal included, from any thread (see
+  /// attempt_threads): it must be safe to call concurrently.
   std::function<double(const std::vector<JointVector>&)> path_cost;
+  /// Threads the attempts run on, side by side (parallelFor; 0: one a core); the path kept, and the counts, are the
+  /// same with any number.
+  unsigned attempt_threads = 1;
   /// Try the straight joint-space motion first (checked like any edge); when it is free it is the path.
   bool direct_first = false;
   /// Partial shortcuts (one joint at a time, partial_shortcut.h) tried after OMPL's simplification, then
@@ -80,7 +86,7 @@ struct PlanResult {
   /// How the path was found: the straight motion, a via point (PlanOptions::via_points), or the planner.
   enum class Method { Direct, ViaPoint, Planner };
   Method method = Method::Planner;  ///< how `waypoints` was found
-  int attempts = 0;                    ///< planner runs made (PlanOptions::attempts, fewer when one failed)
+  int attempts = 0;                    ///< planner runs made (PlanOptions::attempts; 1 when the straight motion was free, fewer when interrupted)
 
   bool solved() const { return status == Status::Exact; }
 };
