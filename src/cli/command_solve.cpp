@@ -122,7 +122,8 @@ void removeCreatedFolders(const std::filesystem::path& created) {
 
 /// Planner runs per transfer by default. Kept by their blended time, 2, 4 and 8 runs take the 29 scenes of
 /// benchmarks/motion_quality.py from 1,481 s of motion to 1,452, 1,432 and 1,420 s (seed-5: 66.2 to 66.1, 65.9
-/// and 65.0 s) for 1.4, 2.2 and 4 times the planning: more attempts are an option.
+/// and 65.0 s); side by side on two threads seed-5's solve takes 27, 37 and 56 ms instead of 22: more attempts are
+/// an option.
 constexpr int kSolveAttempts = 1;
 
 TimingOptions timingFrom(const po::variables_map& vm) {
