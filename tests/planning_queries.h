@@ -3,8 +3,10 @@
 // stacks to the tool 0.2 m above the destination (both pointing down, right-shoulder elbow-up branch).
 
 #include <cmath>
+#include <cstdint>
 
 #include "puma_blocks/common/types.h"
+#include "puma_blocks/planning/motion_planner.h"
 
 namespace puma_blocks::testing_support {
 
@@ -16,6 +18,18 @@ inline JointVector degrees(double a, double b, double c, double d, double e, dou
 inline JointVector aboveBlocks() { return degrees(85.289333963, 49.510059074, -176.220683043, 0, -53.289376031, -94.710666037); }
 inline JointVector aboveDestination() {
   return degrees(124.931443043, 45.608418954, -168.993444429, 0, -56.614974525, -55.068556957);
+}
+
+/// One motion planned the way a task's transfers are, in short: the straight motion first, then 120 via-point
+/// candidates a spread, 20 partial shortcuts; waypoints only.
+inline PlanOptions viaPointOptions(std::uint64_t seed) {
+  PlanOptions o;
+  o.seed = seed;
+  o.interpolate = false;
+  o.direct_first = true;
+  o.via_points = 120;
+  o.partial_shortcuts = 20;
+  return o;
 }
 
 }  // namespace puma_blocks::testing_support

@@ -170,13 +170,8 @@ TEST(Concurrency, AttemptsSideBySideKeepTheSamePath) {
   };
   for (std::uint64_t seed = 1; seed <= 3; ++seed)
     for (const bool by_cost : {false, true}) {
-      PlanOptions o;
-      o.seed = seed;
+      PlanOptions o = testing_support::viaPointOptions(seed);
       o.checker = StateChecker::Spheres;
-      o.interpolate = false;
-      o.direct_first = true;
-      o.via_points = 120;
-      o.partial_shortcuts = 20;
       o.attempts = 5;
       if (by_cost) o.path_cost = cost;
       const PlanResult one = planMotion(checker, from, to, o);
@@ -275,12 +270,7 @@ TEST(PathShortening, AttemptsKeepThePathOfLeastCost) {
   constexpr int kAttempts = 4;
   int differ = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    PlanOptions o;
-    o.seed = seed;
-    o.interpolate = false;
-    o.direct_first = true;
-    o.via_points = 120;
-    o.partial_shortcuts = 20;
+    PlanOptions o = testing_support::viaPointOptions(seed);
     std::vector<PlanResult> singles;
     for (int k = 0; k < kAttempts; ++k) {
       PlanOptions one = o;

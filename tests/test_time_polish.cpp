@@ -34,12 +34,7 @@ const KinematicLimits& limits() {
 // The across-the-wall query planned as solve plans a transfer (padded by half a step, via points first), then
 // polished on the same padded scene.
 Polished planAndPolish(std::uint64_t seed, int evaluations) {
-  PlanOptions o;
-  o.seed = seed;
-  o.interpolate = false;
-  o.direct_first = true;
-  o.via_points = 120;
-  o.partial_shortcuts = 20;
+  PlanOptions o = testing_support::viaPointOptions(seed);
   o.checker = StateChecker::Spheres;
   const auto padded = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.5 * o.max_step, false));
   const PlanResult r = planMotion(padded, testing_support::aboveBlocks(), testing_support::aboveDestination(), o);
