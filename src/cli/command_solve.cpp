@@ -154,7 +154,8 @@ int runSolve(const std::vector<std::string>& args) {
       ("seed", po::value<std::uint64_t>(), "random seed (default: the scenario's)")
       ("checker", po::value<std::string>()->default_value("spheres"), kCheckerHelp)
       ("attempts", po::value<int>()->default_value(kSolveAttempts),
-       "planner runs per transfer, each simplified, the fastest kept (timed blended into the tool lines it joins)")
+       "planner runs per transfer, side by side on the threads, each simplified, the fastest kept (timed blended "
+       "into the tool lines it joins)")
       ("timing", po::value<std::string>()->default_value("blend"),
        "blend: stop only at the start, each grasp and release, and the end, corners rounded; stop: rest-to-rest "
        "at every waypoint (the old timing, for comparison)")
@@ -178,9 +179,9 @@ int runSolve(const std::vector<std::string>& args) {
       ("strict-margin", "a move that cannot keep the margin fails (default: it keeps half, then none, and says so)")
       ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
       ("threads", po::value<long>()->default_value(0),
-       "threads for the final re-check and the clearances, and with two or more the motions timed while the next "
-       "are planned and the via-point candidates checked side by side (0: one a core, at most 4); the output is the "
-       "same with any")
+       "threads for the final re-check, the clearances and the planner attempts (--attempts), and with two or more "
+       "the motions timed while the next are planned and the via-point candidates checked side by side (0: one a "
+       "core, at most 4); the output is the same with any")
       ("out", po::value<std::string>(), "write DIR/solution.json and DIR/trajectory.csv")
       ("html", po::value<std::string>(), "write a self-contained 3D view of the solution (HTML) to this file")
       ("quiet", "print only the summary")
