@@ -4,6 +4,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +13,7 @@
 #include "puma_blocks/common/input_error.h"
 #include "puma_blocks/common/text_file.h"
 #include "puma_blocks/io/atomic_file.h"
+#include "script_json.h"
 #include "viewer_scene.h"
 #include "viewer_solution.h"
 
@@ -32,8 +35,9 @@ std::string pinnedThreeVersion(const std::string& package_json_path) {
 }
 
 // three.js as the page loads it: its ES modules as text, imported from blob URLs by the page (a page
-// opened from disk can import nothing else, and inline modules cannot import one another).
-nlohmann::json threeModules() {
+// opened from disk can import nothing else, and inline modules cannot import one another). The object's
+// text is made here, not dumped by nlohmann: escaping its 2 MB took 11 ms of seed-5's 45 ms of --html.
+std::string threeModulesJson() {
   const std::string three_dir = dataPath("viewer/node_modules/three");
   const std::string pinned = pinnedThreeVersion(dataPath("viewer/package.json"));
   const std::string installed_package = three_dir + "/package.json";
@@ -46,26 +50,26 @@ nlohmann::json threeModules() {
   if (installed != pinned)
     throw InputError(installed_package, "version",
                      "is " + installed + " but viewer/package.json pins " + pinned + ": run 'npm ci' in viewer/");
-  return {{"version", installed},
-          {"three.core.js", readFile(three_dir + "/build/three.core.js", kInstallHint)},
-          {"three.module.js", readFile(three_dir + "/build/three.module.js", kInstallHint)},
-          {"OrbitControls.js", readFile(three_dir + "/examples/jsm/controls/OrbitControls.js", kInstallHint)}};
+  const std::pair<const char*, std::string> members[] = {
+      {"OrbitControls.js", three_dir + "/examples/jsm/controls/OrbitControls.js"},
+      {"three.core.js", three_dir + "/build/three.core.js"},
+      {"three.module.js", three_dir + "/build/three.module.js"}};
+  std::string out = "{";
+  for (const auto& [name, path] : members) {
+    viewer::appendScriptJsonString(out, name);
+    out += ':';
+    viewer::appendScriptJsonString(out, readFile(path, kInstallHint));
+    out += ',';
+  }
+  out += "\"version\":";
+  viewer::appendScriptJsonString(out, installed);
+  out += '}';
+  return out;
 }
 
-// JSON inside <script type="application/json">: '<' can only occur inside JSON strings, where \u003c
-// means the same, so no "</script>" or "<!--" can end or disturb the element early.
+// JSON inside <script type="application/json">, where no "</script>" or "<!--" may end or disturb it.
 std::string jsonForScript(const nlohmann::json& value) {
-  const std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  std::string out;
-  out.reserve(text.size() + text.size() / 50);
-  for (char c : text) {
-    if (c == '<') {
-      out += "\\u003c";
-    } else {
-      out += c;
-    }
-  }
-  return out;
+  return viewer::scriptJsonText(value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 std::string lowercase(std::string text) {
@@ -100,6 +104,9 @@ std::string escapeHtml(const std::string& text) {
 std::string fillTemplate(const std::string& text, const std::string& source,
                          const std::map<std::string, std::string>& values) {
   std::string out;
+  std::size_t size = text.size();
+  for (const auto& [key, value] : values) size += value.size();
+  out.reserve(size);  // the page is megabytes: no copies as it grows
   std::map<std::string, int> used;
   std::size_t pos = 0;
   while (true) {
@@ -124,25 +131,31 @@ std::string fillTemplate(const std::string& text, const std::string& source,
 }  // namespace
 
 std::string renderViewerHtml(const RobotModel& model, const Scenario& scenario, const std::string& solution_json,
-                             const std::string& solution_source) {
-  const nlohmann::json solution = viewer::checkedSolution(solution_json, solution_source, model, scenario);
-  const nlohmann::json data = {{"format", "puma-blocks-viewer/1"},
-                               {"robot", viewer::robotJson(model, scenario.basePose())},
-                               {"scene", viewer::sceneJson(scenario)},
-                               {"solution", solution}};
+                             const std::string& solution_source, SolutionCheck check) {
+  if (check == SolutionCheck::Check) viewer::checkedSolution(solution_json, solution_source, model, scenario);
+  // The solution goes in as its own text (valid JSON, checked or made by solutionJson): parsing it into the
+  // data object and dumping it again took 20 ms of seed-5's 45 ms of --html. A byte order mark, which the
+  // parser skips, would stop the page's JSON.parse.
+  std::string_view solution = solution_json;
+  if (solution.substr(0, 3) == "\xEF\xBB\xBF") solution.remove_prefix(3);
+  // The members in the order nlohmann's object (a std::map) dumped them.
+  const std::string data = "{\"format\":\"puma-blocks-viewer/1\",\"robot\":" +
+                           jsonForScript(viewer::robotJson(model, scenario.basePose())) +
+                           ",\"scene\":" + jsonForScript(viewer::sceneJson(scenario)) +
+                           ",\"solution\":" + viewer::scriptJsonText(solution) + "}";
   const std::string template_path = dataPath("viewer/index.html");
   const std::string page = readFile(template_path, "missing from the data directory");
   const std::string title = scenario.name.empty() ? std::string("puma-blocks") : scenario.name + " - puma-blocks";
   return fillTemplate(page, template_path,
                       {{"TITLE", escapeHtml(title)},
-                       {"THREE_MODULES_JSON", jsonForScript(threeModules())},
-                       {"DATA_JSON", jsonForScript(data)},
+                       {"THREE_MODULES_JSON", threeModulesJson()},
+                       {"DATA_JSON", data},
                        {"APP_JS", appScript()}});
 }
 
 void writeViewerHtml(const RobotModel& model, const Scenario& scenario, const std::string& solution_json,
-                     const std::string& out_path, const std::string& solution_source) {
-  writeFileAtomically(out_path, renderViewerHtml(model, scenario, solution_json, solution_source));
+                     const std::string& out_path, const std::string& solution_source, SolutionCheck check) {
+  writeFileAtomically(out_path, renderViewerHtml(model, scenario, solution_json, solution_source, check));
 }
 
 }  // namespace puma_blocks

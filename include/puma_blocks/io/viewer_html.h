@@ -24,6 +24,12 @@ namespace puma_blocks {
 /// name always gets the same colour. Thread safe.
 Eigen::Vector3d blockColour(const std::string& name);
 
+/// \brief Whether the page checks the solution text it is given.
+enum class SolutionCheck {
+  Check,    ///< parse it and check it against the schema, the robot and the scenario (a document from a file)
+  Trusted,  ///< take it as it is: the text solutionJson() has just made for this robot and scenario
+};
+
 /// \brief The page for a solution, as one HTML document.
 ///
 /// \param model the arm (its link tree, joint names and visual geometry are exported into the page).
@@ -33,6 +39,8 @@ Eigen::Vector3d blockColour(const std::string& name);
 ///        trajectory with joint_names and points {t, q}; "failure" for a failed one). Times in s, joint
 ///        values in rad, positions in m in the world frame.
 /// \param solution_source names the solution in error messages (e.g. its file path).
+/// \param check SolutionCheck::Trusted skips parsing a document known to be good (15 ms on seed-5's 1.3 MB).
+///        The page embeds the solution's text as it is, either way.
 /// \returns the HTML text.
 /// \throws InputError naming `solution_source` and the key path when the solution is not valid JSON or
 ///         does not fit the schema, the robot or the scenario (joint names, block names, attach/detach
@@ -40,7 +48,8 @@ Eigen::Vector3d blockColour(const std::string& name);
 ///         viewer/node_modules) are not installed.
 /// Thread safe (reads files, touches no shared state).
 std::string renderViewerHtml(const RobotModel& model, const Scenario& scenario, const std::string& solution_json,
-                             const std::string& solution_source = "solution");
+                             const std::string& solution_source = "solution",
+                             SolutionCheck check = SolutionCheck::Check);
 
 /// \brief Renders the page (as renderViewerHtml) and writes it to `out_path` atomically.
 ///
@@ -48,6 +57,7 @@ std::string renderViewerHtml(const RobotModel& model, const Scenario& scenario, 
 /// `out_path`, so a failure never leaves a half-written or partial file behind (nor a temporary one).
 /// \throws InputError as renderViewerHtml, or naming `out_path` when it cannot be written.
 void writeViewerHtml(const RobotModel& model, const Scenario& scenario, const std::string& solution_json,
-                     const std::string& out_path, const std::string& solution_source = "solution");
+                     const std::string& out_path, const std::string& solution_source = "solution",
+                     SolutionCheck check = SolutionCheck::Check);
 
 }  // namespace puma_blocks
