@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
+#include "puma_blocks/common/data_paths.h"
 #include "scratch_dir.h"
 
 namespace puma_blocks {
@@ -52,6 +53,24 @@ TEST(CliSolve, WritesTheSolutionAndTrajectoryIdenticallyForTheSameSeedWithAnyThr
   EXPECT_GT(ja["trajectory"]["points"].size(), 100u);
   // No temporary files left beside the outputs.
   for (const auto& entry : fs::directory_iterator(a)) EXPECT_EQ(entry.path().filename().string().rfind('.', 0), std::string::npos);
+}
+
+// solve embeds its solution.json in the page unparsed (SolutionCheck::Trusted); `view`, which checks the file,
+// must then write the very same page for it.
+TEST(CliSolve, ThePageIsTheOneViewWritesForTheSolutionFile) {
+  if (!fs::exists(dataPath("viewer/node_modules/three/package.json"))) GTEST_SKIP() << "three.js is not installed";
+  const std::string out = tempDir("solve_html");
+  const auto solved = runCli("solve scenarios/seed-5-two-stacks.yaml --quiet --out '" + out + "' --html '" + out +
+                                 "/solve.html'", "solve_html");
+  ASSERT_EQ(solved.code, 0) << solved.out << solved.err;
+  const auto viewed = runCli("view '" + out + "/solution.json' -o '" + out + "/view.html'", "view_html");
+  ASSERT_EQ(viewed.code, 0) << viewed.out << viewed.err;
+  const std::string page = readFile(out + "/solve.html");
+  EXPECT_EQ(page, readFile(out + "/view.html"));
+  const std::string open = "<script type=\"application/json\" id=\"puma-data\">";
+  const std::size_t begin = page.find(open) + open.size();
+  const auto data = nlohmann::json::parse(page.substr(begin, page.find("</script>", begin) - begin));
+  EXPECT_EQ(data["solution"], nlohmann::json::parse(readFile(out + "/solution.json")));
 }
 
 TEST(CliSolve, BadInputExitsTwoAndWritesNothing) {

@@ -87,6 +87,22 @@ TEST_F(ViewCommand, WritesThePageForASolution) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), 2);
 }
 
+// The page embeds the solution's text as it is: a byte order mark, which the check's parser skips, must not
+// go in with it (the page's JSON.parse would stop at it).
+TEST_F(ViewCommand, LeavesAByteOrderMarkOutOfThePage) {
+  const fs::path in = write("solution.json", "\xEF\xBB\xBF" + solution_.dump());
+  const CliRun run = runCli("view " + quoted(in) + " -o " + quoted(dir_ / "page.html"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream page(dir_ / "page.html");
+  std::ostringstream html;
+  html << page.rdbuf();
+  const std::string open = "<script type=\"application/json\" id=\"puma-data\">";
+  const std::size_t begin = html.str().find(open) + open.size();
+  const std::string data = html.str().substr(begin, html.str().find("</script>", begin) - begin);
+  EXPECT_EQ(data.find("\xEF\xBB\xBF"), std::string::npos);
+  EXPECT_EQ(json::parse(data)["solution"], solution_);
+}
+
 TEST_F(ViewCommand, TakesRelativePathsFromTheSolutionsFolderAndLongOutputOption) {
   fs::copy_file(dataPath("scenarios/seed-5-two-stacks.yaml"), dir_ / "scene.yaml");
   solution_["scenario_file"] = "scene.yaml";

@@ -253,14 +253,15 @@ int runSolve(const std::vector<std::string>& args) {
   }
   if (!quiet) printMoves(result, task);
   printSummary(result, task);
+  std::string solution_json;  // made once for both outputs
   if (!out.empty()) {
-    writeSolution(out, *scene.robot, scene.scenario, task, result);
+    solution_json = writeSolution(out, *scene.robot, scene.scenario, task, result);
     std::printf("wrote %s/solution.json and %s/trajectory.csv\n", out.c_str(), out.c_str());
   }
   if (vm.count("html")) {
     const std::string html = vm["html"].as<std::string>();
-    writeViewerHtml(*scene.robot, scene.scenario, solutionJson(*scene.robot, scene.scenario, task, result), html,
-                    "solution.json");
+    if (solution_json.empty()) solution_json = solutionJson(*scene.robot, scene.scenario, task, result);
+    writeViewerHtml(*scene.robot, scene.scenario, solution_json, html, "solution.json", SolutionCheck::Trusted);
     std::printf("wrote %s\n", html.c_str());
   }
   return result.solved ? kExitOk : kExitNotSolved;

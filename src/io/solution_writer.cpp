@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -205,7 +206,7 @@ std::string trajectoryCsv(const TaskResult& r) {
   return out;
 }
 
-void writeSolution(const std::string& dir, const RobotModel& robot, const Scenario& scenario,
+std::string writeSolution(const std::string& dir, const RobotModel& robot, const Scenario& scenario,
                    const TaskOptions& options, const TaskResult& result) {
   ensureWritableDirectory(dir);
   // Both texts are built before anything is written, so a failure leaves neither file half done. The two
@@ -226,6 +227,7 @@ void writeSolution(const std::string& dir, const RobotModel& robot, const Scenar
   });
   for (const std::exception_ptr& e : failed)
     if (e) std::rethrow_exception(e);
+  return std::move(texts[0]);
 }
 
 }  // namespace puma_blocks

@@ -19,8 +19,8 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
 std::string trajectoryCsv(const TaskResult& result);
 
 /// \brief Writes DIR/solution.json and DIR/trajectory.csv atomically (creating DIR). \throws InputError when
-/// DIR cannot be created or written; nothing partial is left.
-void writeSolution(const std::string& dir, const RobotModel& robot, const Scenario& scenario,
+/// DIR cannot be created or written; nothing partial is left. \returns solution.json's text (for the viewer).
+std::string writeSolution(const std::string& dir, const RobotModel& robot, const Scenario& scenario,
                    const TaskOptions& options, const TaskResult& result);
 
 }  // namespace puma_blocks
