@@ -114,6 +114,21 @@ TEST(CliPlan, SameSeedSamePathAndExitCodes) {
   EXPECT_EQ(runCli("plan scenarios/seed-5-two-stacks.yaml " + q_from + " " + q_to + " --time-limit 0.000001").code, 1);
 }
 
+// The attempts run side by side on --threads and are gathered in order: the same path on one thread or three.
+TEST(CliPlan, AttemptsGiveTheSamePathOnAnyNumberOfThreads) {
+  const std::string query = "plan scenarios/seed-5-two-stacks.yaml --deg --from 85.289334 49.510059 -176.220683 0 "
+                            "-53.289376 -94.710666 --to 124.931443 45.608419 -168.993444 0 -56.614975 -55.068557 "
+                            "--seed 2 --attempts 4 --json";
+  const auto one = runCli(query + " --threads 1", "plan_threads_1");
+  const auto three = runCli(query + " --threads 3", "plan_threads_3");
+  ASSERT_EQ(one.code, 0) << one.err;
+  ASSERT_EQ(three.code, 0) << three.err;
+  const auto j1 = nlohmann::json::parse(one.out), j3 = nlohmann::json::parse(three.out);
+  EXPECT_EQ(j1["path"].dump(), j3["path"].dump());
+  EXPECT_EQ(j1["validity_checks"], j3["validity_checks"]);
+  EXPECT_EQ(runCli(query + " --threads -1", "plan_threads_bad").code, 2);
+}
+
 TEST(CliPlan, NoSimplifyKeepsThePlannersRawPath) {
   // The across-the-wall query (tests/planning_queries.h), whose raw paths have detours to cut.
   const std::string query = "plan scenarios/seed-5-two-stacks.yaml --deg --from 85.289334 49.510059 -176.220683 0 "

@@ -53,6 +53,8 @@ int runPlan(const std::vector<std::string>& args) {
       ("seed", po::value<std::uint64_t>(), "random seed (default: the scenario's)")
       ("no-simplify", "keep the planner's raw path (no shortcutting)")
       ("attempts", po::value<int>(), "planner runs, each simplified, the shortest path kept (default 1)")
+      ("threads", po::value<long>()->default_value(0),
+       "threads the attempts run on side by side (0: one a core, at most 4); the path is the same with any")
       ("checker", po::value<std::string>()->default_value("spheres"), kCheckerHelp)
       ("margin", po::value<double>()->default_value(PlanOptions{}.max_step / 2.0),
        "clearance kept from the obstacles, the table and the blocks, m; at least half the motion resolution "
@@ -65,7 +67,7 @@ int runPlan(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "plan",
                      "SCENARIO --from Q1..Q6 --to Q1..Q6 [--deg] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--margin M] [--no-simplify] [--json]",
+                     "[--seed N] [--attempts N] [--threads K] [--checker spheres|fcl] [--margin M] [--no-simplify] [--json]",
                      "Plans one collision-free motion on the scenario's scene (blocks where the file puts them).\n"
                      "Exit 0 solved, 1 not solved in time, 2 bad input.\nPlanners: " + joinedPlannerNames(),
                      options);
@@ -77,7 +79,8 @@ int runPlan(const std::vector<std::string>& args) {
   const JointVector to = jointVectorFrom(vm, "to", deg);
   requireWithinLimits(*scene.robot, from, "--from");
   requireWithinLimits(*scene.robot, to, "--to");
-  const PlanOptions plan = planOptionsFrom(vm, scene);
+  PlanOptions plan = planOptionsFrom(vm, scene);
+  plan.attempt_threads = threadsFrom(vm);
   CollisionOptions margin;
   margin.padding = vm["margin"].as<double>();
   if (!(std::isfinite(margin.padding) && margin.padding >= 0.0))

@@ -224,10 +224,7 @@ int runSolve(const std::vector<std::string>& args) {
     throw UsageError("--polish: expected a number of timings from 0 to 100000, got " + std::to_string(task.polish));
   if (!(std::isfinite(task.margin) && task.margin >= 0.0))
     throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));
-  const long threads = vm["threads"].as<long>();
-  if (threads < 0 || threads > 64)
-    throw UsageError("--threads: expected a whole number from 0 to 64, got " + std::to_string(threads));
-  task.threads = static_cast<unsigned>(threads);
+  task.threads = threadsFrom(vm);
   task.limits = scene.limits;
   const std::string out = vm.count("out") ? vm["out"].as<std::string>() : "";
   // The folder is made now so that an unwritable one fails before minutes of planning.

@@ -35,6 +35,13 @@ JointVector jointVectorFrom(const po::variables_map& vm, const std::string& key,
   return q;
 }
 
+unsigned threadsFrom(const po::variables_map& vm) {
+  const long threads = vm["threads"].as<long>();
+  if (threads < 0 || threads > 64)
+    throw UsageError("--threads: expected a whole number from 0 to 64, got " + std::to_string(threads));
+  return static_cast<unsigned>(threads);
+}
+
 void printCommandHelp(std::ostream& out, const std::string& name, const std::string& synopsis,
                       const std::string& description, const po::options_description& options) {
   out << "Usage: puma-blocks " << name << " " << synopsis << "\n" << description << "\n\n" << options << "\n";

@@ -27,6 +27,9 @@ po::variables_map parseArguments(const std::vector<std::string>& args, const po:
 /// Reads exactly six joint values from a variable holding std::vector<double>; degrees converted when `deg`.
 JointVector jointVectorFrom(const po::variables_map& vm, const std::string& key, bool deg);
 
+/// The --threads value (0: one a core, see defaultThreads()); throws UsageError outside 0 to 64.
+unsigned threadsFrom(const po::variables_map& vm);
+
 /// Prints "Usage: puma-blocks NAME SYNOPSIS" and the option table.
 void printCommandHelp(std::ostream& out, const std::string& name, const std::string& synopsis,
                       const std::string& description, const po::options_description& options);
