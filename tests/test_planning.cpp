@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/util/Exception.h>
 
 #include "planning_queries.h"
 #include "puma_blocks/collision/collision_checker.h"
@@ -94,6 +97,33 @@ TEST(PlannerRegistry, EveryPlannerOfferedRunsAShortQueryAndWithheldOnesSayWhy) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not available: OMPL 1.5.2's LazyLBTRRT aborts"), std::string::npos)
         << e.what();
+  }
+}
+
+// plannerUsesProjection against what each planner does: set up on a space without the default projection, the
+// planners listed fail (SelfConfig finds no projection) and the others set up; on the space with it, all do.
+TEST(PlannerRegistry, ThePlannersThatUseTheProjectionAreThoseListed) {
+  for (const std::string& name : plannerNames()) {
+    for (const Projection projection : {Projection::None, Projection::Default}) {
+      auto si = std::make_shared<ompl::base::SpaceInformation>(makeJointSpace(*scene().robot, projection));
+      si->setStateValidityChecker([](const ompl::base::State*) { return true; });
+      si->setup();
+      auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+      ompl::base::ScopedState<> start(si), goal(si);
+      fromJointVector(aboveBlocks(), start.get());
+      fromJointVector(aboveDestination(), goal.get());
+      pdef->setStartAndGoalStates(start, goal);
+      auto planner = makePlanner(name, si);
+      planner->setProblemDefinition(pdef);
+      bool failed = false;
+      try {
+        planner->setup();
+      } catch (const ompl::Exception&) {
+        failed = true;
+      }
+      EXPECT_EQ(failed, projection == Projection::None && plannerUsesProjection(name))
+          << name << (projection == Projection::None ? " without" : " with") << " the default projection";
+    }
   }
 }
 

@@ -10,8 +10,21 @@ namespace ob = ompl::base;
 
 namespace puma_blocks {
 
-std::shared_ptr<ob::RealVectorStateSpace> makeJointSpace(const RobotModel& model) {
-  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(kDof));
+namespace {
+
+// RealVectorStateSpace without the default projection, for the planners that never ask for it.
+class UnprojectedSpace final : public ob::RealVectorStateSpace {
+ public:
+  using ob::RealVectorStateSpace::RealVectorStateSpace;
+  void registerProjections() override {}
+};
+
+}  // namespace
+
+std::shared_ptr<ob::RealVectorStateSpace> makeJointSpace(const RobotModel& model, Projection projection) {
+  const auto dimension = static_cast<unsigned int>(kDof);
+  auto space = projection == Projection::Default ? std::make_shared<ob::RealVectorStateSpace>(dimension)
+                                                 : std::make_shared<UnprojectedSpace>(dimension);
   ob::RealVectorBounds bounds(static_cast<unsigned int>(kDof));
   for (std::size_t j = 0; j < kDof; ++j) {
     bounds.setLow(static_cast<unsigned int>(j), model.joints()[j].lower);

@@ -1,6 +1,8 @@
 #include "puma_blocks/planning/planner_registry.h"
 
 #include <functional>
+#include <map>
+#include <set>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
@@ -127,6 +129,13 @@ std::string joinNames(const std::vector<std::string>& names) {
 }
 
 }  // namespace
+
+bool plannerUsesProjection(const std::string& name) {
+  // Those whose setup() asks SelfConfig::configureProjectionEvaluator for the default projection
+  // (PlannerRegistry.ThePlannersThatUseTheProjectionAreThoseListed holds the list to what each does).
+  static const std::set<std::string> users = {"bkpiece", "kpiece", "lbkpiece", "pdst", "projest", "sbl", "stride"};
+  return users.count(name) > 0;
+}
 
 std::vector<std::string> plannerNames() {
   std::vector<std::string> names;

@@ -22,10 +22,13 @@ namespace {
 // printed, its samplers come from a sequence of their own, so that a run plans the same whether it was printed.
 class DescribedSpaceInformation : public ob::SpaceInformation {
  public:
-  DescribedSpaceInformation(const ob::StateSpacePtr& space, SetupDescription description, std::uint64_t seed)
+  // The default projection's set-up samples the space with the first sampler of the planning sequence; without
+  // it, the sequence starts at the second, so that the planner samples what it did with the projection.
+  DescribedSpaceInformation(const ob::StateSpacePtr& space, SetupDescription description, std::uint64_t seed,
+                            Projection projection)
       : ob::SpaceInformation(space),
         description_(description),
-        planning_(seededSamplers(deriveSeed(seed, 0))),
+        planning_(seededSamplers(deriveSeed(seed, 0), projection == Projection::Default ? 0 : 1)),
         statistics_(seededSamplers(deriveSeed(seed, 3))) {
     space->setStateSamplerAllocator(planning_);
   }
@@ -52,8 +55,9 @@ PlanningSetup makePlanningSetup(std::shared_ptr<const CollisionChecker> checker,
                                 const JointVector& to, const PlanOptions& options, SetupDescription description) {
   configureOmplLogging();
   PlanningSetup setup;
-  auto space = makeJointSpace(checker->robot());
-  auto si = std::make_shared<DescribedSpaceInformation>(space, description, options.seed);
+  const Projection projection = plannerUsesProjection(options.planner) ? Projection::Default : Projection::None;
+  auto space = makeJointSpace(checker->robot(), projection);
+  auto si = std::make_shared<DescribedSpaceInformation>(space, description, options.seed, projection);
   // Single states go to FCL either way: one sphere check costs about as much as FCL's (benchmarks/README.md); the
   // spheres pay in batches, along the motions.
   std::shared_ptr<const SphereChecker> spheres;
@@ -72,7 +76,8 @@ PlanningSetup makePlanningSetup(std::shared_ptr<const CollisionChecker> checker,
   // SimpleSetup makes a path simplifier (one draw) when given its start and goal; that one is replaced below.
   setup.simple = std::make_shared<og::SimpleSetup>(si);
   setup.simple->setStartAndGoalStates(start, goal);
-  // The space's default projection (used by KPIECE, SBL, ...) is a random matrix drawn at set-up.
+  // The space's default projection (used by KPIECE, SBL, ...) is a random matrix drawn at set-up. The sequence
+  // is set again for the planner, so a space without the projection plans the same.
   ompl::RNG::setSeed(deriveSeed(options.seed, 2));
   si->setup();
   ompl::RNG::setSeed(deriveSeed(options.seed, 1));

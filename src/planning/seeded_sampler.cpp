@@ -26,8 +26,8 @@ std::recursive_mutex& omplSeedMutex() {
   return m;
 }
 
-ob::StateSamplerAllocator seededSamplers(std::uint64_t seed) {
-  auto sequence = std::make_shared<SeedSequence>(seed);
+ob::StateSamplerAllocator seededSamplers(std::uint64_t seed, std::uint64_t first) {
+  auto sequence = std::make_shared<SeedSequence>(seed, first);
   return [sequence](const ob::StateSpace* s) -> ob::StateSamplerPtr {
     std::lock_guard<std::recursive_mutex> lock(omplSeedMutex());
     return std::make_shared<SeededSampler>(s, sequence->next());

@@ -16,6 +16,10 @@ std::vector<std::string> plannerNames();
 /// \brief A new planner of the named kind. \throws InputError (field "planner") listing the valid names.
 ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
 
+/// \brief Whether the named planner uses its space's default projection (KPIECE, BKPIECE, LBKPIECE, SBL, PDST,
+/// ProjEST, STRIDE): the others plan on a space without one (Projection::None), which is cheaper to set up.
+bool plannerUsesProjection(const std::string& name);
+
 /// \brief Sets parameters by their OMPL names (see the planner's params()). \throws InputError (field "param")
 /// naming an unknown parameter or a rejected value, with the planner's valid parameter names.
 void setPlannerParams(ompl::base::Planner& planner, const std::map<std::string, std::string>& params);

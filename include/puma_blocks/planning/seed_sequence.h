@@ -20,10 +20,10 @@ inline std::uint32_t deriveSeed(std::uint64_t base, std::uint64_t index) {
   return s == 0 ? 1u : s;
 }
 
-/// \brief Hands out deriveSeed(base, 0), deriveSeed(base, 1), ... Thread safe.
+/// \brief Hands out deriveSeed(base, first), deriveSeed(base, first + 1), ... Thread safe.
 class SeedSequence {
  public:
-  explicit SeedSequence(std::uint64_t base) : base_(base) {}
+  explicit SeedSequence(std::uint64_t base, std::uint64_t first = 0) : base_(base), counter_(first) {}
   std::uint32_t next() { return deriveSeed(base_, counter_.fetch_add(1)); }
 
  private:

@@ -18,9 +18,9 @@ namespace puma_blocks {
 /// because a sampler may be allocated while the lock is held (the projection set-up samples the space).
 std::recursive_mutex& omplSeedMutex();
 
-/// \brief Allocates uniform samplers of a RealVectorStateSpace, the n-th seeded with deriveSeed(seed, n), each
+/// \brief Allocates uniform samplers of a RealVectorStateSpace, the n-th seeded with deriveSeed(seed, first + n), each
 /// constructed under omplSeedMutex() (its base class still draws one seed from OMPL's global generator: harmless to
 /// this run, but it would shift another thread's). Planners allocate their samplers inside solve().
-ompl::base::StateSamplerAllocator seededSamplers(std::uint64_t seed);
+ompl::base::StateSamplerAllocator seededSamplers(std::uint64_t seed, std::uint64_t first = 0);
 
 }  // namespace puma_blocks
