@@ -68,7 +68,7 @@ std::vector<std::string> joined(std::vector<std::vector<std::string>> parts) {
 
 const RegressionScene kScenes[] = {
     // The top of an eight-high stack at the table's far side, 34 cm under the shelf: out of reach pointing down
-    // (its pre-grasp is 8 cm above it), taken at 45 degrees; the next two from the side.
+    // (its pre-grasp is 10 cm above it), taken at 45 degrees; the next two from the side.
     {"eight-high-under-the-shelf", true, stack("s1b", "0.2202 0.7803", 8),
      "s1b1, s1b3, s1b5, s1b2, s1b6, s1b4, s1b8, s1b7", "s1b8", "angled", 0, ""},
     // A lone block 8.8 cm from a three-high stack: every top-down wrist meets the stack; taken from the side.

@@ -113,8 +113,8 @@ TEST(ImpossibleTasksCli, TowerDestinationOutOfReachFailsTheFirstPlace) {
 
 TEST(ImpossibleTasksCli, BlockWalledInOnEverySideAndAboveHasNoGrasp) {
   const fs::path dir = tempDir("walled_in");
-  // Four walls 1 cm from the block and a lid 4 cm above its top: no room for the fingers, and the pre-grasp
-  // pose (tool 8 cm above the block's centre) lies inside the lid.
+  // Four walls 1 cm from the block and a lid 4 cm above its top: no room for the fingers, and the straight line
+  // down from the pre-grasp pose (tool 10 cm above the block's centre) passes through the lid.
   const std::string file = writeScenario(
       dir, "name: block-walled-in\n" + kSeedTable +
                "obstacles:\n"

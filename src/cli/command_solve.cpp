@@ -121,8 +121,8 @@ void removeCreatedFolders(const std::filesystem::path& created) {
 }
 
 /// Planner runs per transfer by default. Kept by their blended time, 2, 4 and 8 runs take the 29 scenes of
-/// benchmarks/motion_quality.py from 1,481 s of motion to 1,452, 1,432 and 1,420 s (seed-5: 66.2 to 66.1, 65.9
-/// and 65.0 s); side by side on two threads seed-5's solve takes 27, 37 and 56 ms instead of 22: more attempts are
+/// benchmarks/motion_quality.py from 1,467 s of motion to 1,436, 1,422 and 1,417 s (seed-5: 65.9 to 66.0, 65.9
+/// and 66.1 s); side by side on two threads seed-5's solve takes 27, 37 and 56 ms instead of 22: more attempts are
 /// an option.
 constexpr int kSolveAttempts = 1;
 
@@ -175,7 +175,7 @@ int runSolve(const std::vector<std::string>& args) {
        "keeping each change that shortens the motion (200 is enough for the shipped scenes); 0: none")
       ("polish", po::value<int>()->default_value(0),
        "timings each transfer may spend moving its vertices to where the blended motion is fastest (400: seed-5 "
-       "3.4 % faster for about 0.15 s more); 0: none")
+       "3.8 % faster for about 0.1 s more); 0: none")
       ("strict-margin", "a move that cannot keep the margin fails (default: it keeps half, then none, and says so)")
       ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
       ("threads", po::value<long>()->default_value(0),

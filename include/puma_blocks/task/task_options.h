@@ -46,7 +46,10 @@ struct MoveArms {
 struct TaskOptions {
   std::string strategy = "optimal";  ///< one of strategyNames(): "optimal", "seed", "table", "seed-rule"
   PlanOptions plan;                  ///< planner, parameters, time limit per transfer, base seed, resolution
-  double approach_height = 0.08;     ///< m: pre-grasp / pre-place tool height above the block centre
+  /// m: pre-grasp / pre-place tool height above the block centre. The tool line's 5 cm above straight_height is
+  /// where it may round into the transfer: 10 cm (5 cm of it) gave 1.1 to 1.4 % less motion than 8 cm over the
+  /// benchmark and clutter scenes (benchmarks/README.md, "A longer approach").
+  double approach_height = 0.10;
   int yaw_count = 12;                ///< grasp yaws (top-down) and directions of approach (side) over a full turn
   /// Grasp from the side (GraspKind::Side), then at 45 degrees (GraspKind::Angled), where no top-down grasp or
   /// placement is free: the tool comes in along its axis from `approach_height` away, and lifts the block or sets
@@ -67,8 +70,8 @@ struct TaskOptions {
   /// place (or two of them) and keeps a change where the executed motion is shorter (searchArms in task/arm_search.h).
   int arm_search = 0;
   /// Timings each transfer's polish may spend (polishForTime in task/time_polish.h; 0: no polish): its vertices
-  /// are moved to where the blended motion is fastest. 400 takes seed-5 from 66.2 to 63.9 s for about 0.15 s more,
-  /// 1,000 to 63.6 s. With arm_search the tries are solved without it, and the arms kept are solved again with it
+  /// are moved to where the blended motion is fastest. 400 takes seed-5 from 65.9 to 63.4 s for about 0.1 s more,
+  /// 1,000 to 62.9 s. With arm_search the tries are solved without it, and the arms kept are solved again with it
   /// (polishSearchedArms).
   int polish = 0;
   bool return_home = true;           ///< end with a transfer back to the start configuration
