@@ -90,7 +90,9 @@ TEST(BadInputCli, MotionOptionsOutOfRangeExitTwoNamingTheOption) {
       {"--arm-search -1", "--arm-search: expected a number of solves from 0 to 100000, got -1"},
       {"--arm-search many", "--arm-search"},
       {"--polish -5", "--polish: expected a number of timings from 0 to 100000, got -5"},
-      {"--polish 1e9", "--polish"}};
+      {"--polish 1e9", "--polish"},
+      {"--approach-height 0.05", "--approach-height: expected metres from 0.06 to 0.3 (the last 0.05 are straight)"},
+      {"--approach-height 0.5", "--approach-height"}, {"--approach-height nan", "--approach-height"}};
   for (const auto& [arguments, option] : cases) {
     const CliRun solve = runCli("solve scenarios/seed-4-one-stack.yaml --quiet " + arguments, "bad_input_motion");
     EXPECT_EQ(solve.code, 2) << arguments << ": " << solve.err;

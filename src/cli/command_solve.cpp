@@ -163,6 +163,9 @@ int runSolve(const std::vector<std::string>& args) {
        "largest distance of a blend from the planned path, rad (joint space)")
       ("margin", po::value<double>()->default_value(TaskOptions{}.margin),
        "clearance kept from the obstacles, the table and other blocks outside the straight tool lines, m")
+      ("approach-height", po::value<double>()->default_value(TaskOptions{}.approach_height),
+       "length of each tool line to a grasp or release, m: the last 5 cm straight, the rest free to round into "
+       "the transfer (0.06 to 0.3)")
       ("task-time-limit", po::value<double>()->default_value(TaskOptions{}.task_time_limit),
        "when geometry refuses a move, try the task again with alternatives (roomy set-aside spots, the table "
        "strategy) started within this many seconds of the start; 0: no retries")
@@ -193,7 +196,7 @@ int runSolve(const std::vector<std::string>& args) {
     printCommandHelp(std::cout, "solve",
                      "SCENARIO [--strategy optimal|seed|table|seed-rule] [--planner NAME] [--param K=V]... [--time-limit S] "
                      "[--seed N] [--attempts N] [--checker spheres|fcl] [--task-time-limit S] [--top-down-only] [--planner-only] [--compare-arms] [--arm-search N] [--polish N] [--timing blend|stop] [--max-deviation R] [--margin M] "
-                     "[--strict-margin] [--sample-period S] "
+                     "[--approach-height M] [--strict-margin] [--sample-period S] [--threads K] "
                      "[--out DIR] [--html FILE.html] [--quiet]",
                      "Builds the scenario's goal tower: decides the moves, plans every motion, times the trajectory and\n"
                      "re-checks it. Exit 0 solved, 1 not solved (the failing move is reported), 2 bad input.",
@@ -209,6 +212,7 @@ int runSolve(const std::vector<std::string>& args) {
   task.plan = planOptionsFrom(vm, scene);
   task.timing = timingFrom(vm);
   task.margin = vm["margin"].as<double>();
+  task.approach_height = vm["approach-height"].as<double>();
   task.strict_margin = vm.count("strict-margin") > 0;
   task.planner_only = vm.count("planner-only") > 0;
   task.side_grasps = vm.count("top-down-only") == 0;
@@ -224,6 +228,10 @@ int runSolve(const std::vector<std::string>& args) {
     throw UsageError("--polish: expected a number of timings from 0 to 100000, got " + std::to_string(task.polish));
   if (!(std::isfinite(task.margin) && task.margin >= 0.0))
     throw UsageError("--margin: expected a distance >= 0 in metres, got " + std::to_string(task.margin));
+  // At least a centimetre above the straight zone: the corner into the transfer is rounded within the part above.
+  if (!(task.approach_height >= task.straight_height + 0.01 - 1e-9 && task.approach_height <= 0.3))
+    throw UsageError("--approach-height: expected metres from 0.06 to 0.3 (the last 0.05 are straight), got " +
+                     std::to_string(task.approach_height));
   task.threads = threadsFrom(vm);
   task.limits = scene.limits;
   const std::string out = vm.count("out") ? vm["out"].as<std::string>() : "";
