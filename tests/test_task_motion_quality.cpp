@@ -99,6 +99,62 @@ TEST_P(WrittenMotion, ToolLinesAreStraightAndTheArmRestsAtEveryGraspAndRelease) 
   }
 }
 
+// Distance from p to the segment [a, b].
+double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * d)).norm();
+}
+
+// A side grasp's straight motions are a level line along the tool's axis and a short vertical one at the block
+// (TaskOptions::set_down_height). The straight zone is 5 cm of tool travel from the grasp along both: within it the
+// tool keeps within 2 mm of them (the blends beyond it may leave them).
+TEST(WrittenSideGraspMotion, ToolLinesAreStraightOverTheFiveCentimetresNearestEachSideGrasp) {
+  Fixture f = load("ten-block-tower");
+  const nlohmann::json j = solveAndRead(f, "ten-block-tower");
+  const nlohmann::json& points = j.at("trajectory").at("points");
+  const Pose base = f.scenario.basePose();
+  const auto toolAt = [&](std::size_t k) { return base * toolPose(*f.robot, jointsOf(points[k].at("q"))); };
+  const double lift = f.options.set_down_height, reach = f.options.approach_height;
+  int side_events = 0;
+  for (const nlohmann::json& event : j.at("events")) {
+    const double te = event.at("t").get<double>();
+    const nlohmann::json* move = nullptr;
+    for (const nlohmann::json& m : j.at("moves"))
+      if (m.at("t_start").get<double>() <= te && te <= m.at("t_end").get<double>()) move = &m;
+    ASSERT_NE(move, nullptr) << "event at " << te;
+    if (move->at("grasp").get<std::string>() != "side") continue;
+    ++side_events;
+    std::size_t k = 0;
+    while (k < points.size() && points[k].at("t").get<double>() < te - 1e-9) ++k;
+    ASSERT_LT(k, points.size());
+    const Pose grasp = toolAt(k);
+    const Eigen::Vector3d g = grasp.translation(), axis = grasp.linear().col(2), up = Eigen::Vector3d::UnitZ();
+    ASSERT_LT(std::abs(axis.z()), 1e-6) << "a side grasp's tool is level";
+    // The lines this grasp can use: level at the block or `lift` above it, and the vertical between the two.
+    const auto offLines = [&](const Eigen::Vector3d& p) {
+      return std::min({segmentDistance(p, g, g + lift * up), segmentDistance(p, g, g - reach * axis),
+                       segmentDistance(p, g + lift * up, g + lift * up - reach * axis)});
+    };
+    std::size_t checked = 0;
+    for (int direction : {-1, 1}) {
+      double travelled = 0.0;
+      Eigen::Vector3d previous = g;
+      for (long i = static_cast<long>(k); i >= 0 && i < static_cast<long>(points.size()); i += direction) {
+        const Eigen::Vector3d tool = toolAt(static_cast<std::size_t>(i)).translation();
+        travelled += (tool - previous).norm();
+        previous = tool;
+        if (travelled > 0.05) break;
+        EXPECT_LT(offLines(tool), 0.002) << "t = " << points[i].at("t") << ", side grasp at " << te;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 20u) << "too few samples on the straight lines at t = " << te;
+  }
+  // The ninth and tenth blocks of the tower under the shelf: picked and placed from the side (SideGraspTasks).
+  EXPECT_GE(side_events, 2);
+}
+
 TEST_P(WrittenMotion, KeepsTheMarginAndIsNoFasterThanEitherLowerBound) {
   Fixture f = loadCase(GetParam());
   const nlohmann::json j = solveAndRead(f, GetParam());

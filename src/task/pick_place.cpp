@@ -99,15 +99,16 @@ PathSegment lineSegment(const std::shared_ptr<const RobotModel>& robot, const To
 }
 
 // For blended timing, a tool line as chords through inverse-kinematics samples, kStraightChord apart within the
-// straight zone measured from its grasp end (its end when `grasp_at_end`) and one chord beyond it. The corners
-// within the line may be rounded by kStraightDeviation only; its end by the timing's deviation only where
-// `round_end` (it joins a transfer there), and it rests there where `rest_at_end` (the grasp or release).
+// `straight` m of it nearest its grasp end (its end when `grasp_at_end`: the part of the straight zone this line
+// holds) and one chord beyond. The corners within the line may be rounded by kStraightDeviation only; its end by the
+// timing's deviation only where `round_end` (it joins a transfer there), and it rests there where `rest_at_end`
+// (the grasp or release).
 std::vector<PathSegment> toolChords(const ToolLine& line, bool grasp_at_end, bool rest_at_end, bool round_end,
-                                    const TaskOptions& o, const std::string& label, int move) {
+                                    double straight, const std::string& label, int move) {
   const double length = line.length();
   std::vector<double> heights;  // from the grasp end, m
-  for (double h = 0.0; h < std::min(o.straight_height, length) - 1e-9; h += kStraightChord) heights.push_back(h);
-  if (o.straight_height < length) heights.push_back(o.straight_height);
+  for (double h = 0.0; h < std::min(straight, length) - 1e-9; h += kStraightChord) heights.push_back(h);
+  if (straight < length) heights.push_back(std::max(straight, 0.0));
   heights.push_back(length);
   std::vector<JointVector> nodes;
   for (std::size_t k = 0; k < heights.size(); ++k) {
@@ -153,6 +154,13 @@ PlannedMotion toolMotion(const std::shared_ptr<const RobotModel>& robot, const s
   m.record.method = MotionMethod::ToolLine;
   m.record.status = "valid";
   const bool grasp_at_end = endsAtGrasp(kind);
+  // Tool travel between each line and the grasp: the straight zone is measured from the grasp along all the lines
+  // (as zoneFrom reads it), so that a side grasp's long line past its short vertical one is free beyond the zone.
+  std::vector<double> before_grasp(lines.size(), 0.0);
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const std::size_t i = grasp_at_end ? lines.size() - 1 - k : k;
+    before_grasp[i] = before_grasp[grasp_at_end ? i + 1 : i - 1] + lines[grasp_at_end ? i + 1 : i - 1].length();
+  }
   m.waypoints.push_back(lines.front().qFrom());
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const ToolLine& line = lines[i];
@@ -161,7 +169,8 @@ PlannedMotion toolMotion(const std::shared_ptr<const RobotModel>& robot, const s
     m.waypoints.push_back(line.qTo());
     std::vector<PathSegment> part;
     if (options.timing.blend)
-      part = toolChords(line, grasp_at_end, grasp_at_end && last, last, options, toString(kind), move);
+      part = toolChords(line, grasp_at_end, grasp_at_end && last, last, options.straight_height - before_grasp[i],
+                        toString(kind), move);
     else
       part.push_back(lineSegment(robot, line, toString(kind), move));
     for (PathSegment& segment : part) m.segments.push_back(std::move(segment));
