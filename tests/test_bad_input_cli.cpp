@@ -91,6 +91,8 @@ TEST(BadInputCli, MotionOptionsOutOfRangeExitTwoNamingTheOption) {
       {"--arm-search many", "--arm-search"},
       {"--polish -5", "--polish: expected a number of timings from 0 to 100000, got -5"},
       {"--polish 1e9", "--polish"},
+      {"--fallback-attempts 0", "--fallback-attempts: expected a whole number from 1 to 64, got 0"},
+      {"--fallback-attempts 65", "--fallback-attempts"},
       {"--approach-height 0.05", "--approach-height: expected metres from 0.06 to 0.3 (the last 0.05 are straight)"},
       {"--approach-height 0.5", "--approach-height"}, {"--approach-height nan", "--approach-height"}};
   for (const auto& [arguments, option] : cases) {

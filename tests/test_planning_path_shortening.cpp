@@ -300,5 +300,56 @@ TEST(PathShortening, AttemptsKeepThePathOfLeastCost) {
   EXPECT_GT(differ, 0) << "the two costs chose alike in every seed: the test does not tell them apart";
 }
 
+// PlanOptions::fallback_attempts: a single attempt whose path is the planner's (the straight motion blocked, no via
+// points asked for) becomes that many, the first among them, and the path kept is the single run of the cheapest
+// attempt's seed, on any number of threads. A via-point path is kept as it is, without more runs.
+TEST(PathShortening, APlannersPathGetsTheFallbackAttemptsAndTheCheapestIsKept) {
+  const auto checker = seedScene();
+  const JointVector from = testing_support::aboveBlocks(), to = testing_support::aboveDestination();
+  constexpr int kAttempts = 4;
+  const auto cost = [](const std::vector<JointVector>& path) { return pathLength(path); };
+  int improved = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    PlanOptions o = testing_support::viaPointOptions(seed);
+    o.via_points = 0;
+    o.path_cost = cost;
+    std::vector<PlanResult> singles;
+    for (int k = 0; k < kAttempts; ++k) {
+      PlanOptions one = o;
+      one.seed = k == 0 ? seed : deriveSeed(seed, static_cast<std::uint64_t>(k));
+      one.direct_first = k == 0;
+      singles.push_back(planMotion(checker, from, to, one));
+      ASSERT_TRUE(singles.back().solved()) << "seed " << seed << " attempt " << k;
+      ASSERT_EQ(singles.back().method, PlanResult::Method::Planner);
+      EXPECT_EQ(singles.back().attempts, 1);
+    }
+    std::size_t expected = 0;
+    for (std::size_t k = 1; k < singles.size(); ++k)
+      if (cost(singles[k].waypoints) < cost(singles[expected].waypoints)) expected = k;
+    improved += expected != 0;
+    o.fallback_attempts = kAttempts;
+    for (const unsigned threads : {1u, 2u}) {
+      o.attempt_threads = threads;
+      const PlanResult all = planMotion(checker, from, to, o);
+      ASSERT_TRUE(all.solved());
+      EXPECT_EQ(all.attempts, kAttempts);
+      EXPECT_EQ(all.waypoints, singles[expected].waypoints)
+          << "seed " << seed << ", " << threads << " threads: attempt " << expected << " expected";
+      EXPECT_LE(cost(all.waypoints), cost(singles[0].waypoints));
+    }
+    // With via points the single run finds its path through them: no more runs.
+    PlanOptions via = testing_support::viaPointOptions(seed);
+    const PlanResult plain = planMotion(checker, from, to, via);
+    via.fallback_attempts = kAttempts;
+    via.path_cost = cost;
+    const PlanResult kept = planMotion(checker, from, to, via);
+    ASSERT_TRUE(plain.solved() && kept.solved());
+    ASSERT_EQ(plain.method, PlanResult::Method::ViaPoint) << "seed " << seed;
+    EXPECT_EQ(kept.attempts, 1);
+    EXPECT_EQ(kept.waypoints, plain.waypoints);
+  }
+  EXPECT_GT(improved, 0) << "the first attempt was the cheapest in every seed: the test does not show the others";
+}
+
 }  // namespace
 }  // namespace puma_blocks

@@ -156,6 +156,9 @@ int runSolve(const std::vector<std::string>& args) {
       ("attempts", po::value<int>()->default_value(kSolveAttempts),
        "planner runs per transfer, side by side on the threads, each simplified, the fastest kept (timed blended "
        "into the tool lines it joins)")
+      ("fallback-attempts", po::value<int>()->default_value(TaskOptions{}.fallback_attempts),
+       "planner runs, the fastest kept, for a transfer with a single attempt that neither the straight motion nor "
+       "a via point could make (1: just the one)")
       ("timing", po::value<std::string>()->default_value("blend"),
        "blend: stop only at the start, each grasp and release, and the end, corners rounded; stop: rest-to-rest "
        "at every waypoint (the old timing, for comparison)")
@@ -195,7 +198,7 @@ int runSolve(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     printCommandHelp(std::cout, "solve",
                      "SCENARIO [--strategy optimal|seed|table|seed-rule] [--planner NAME] [--param K=V]... [--time-limit S] "
-                     "[--seed N] [--attempts N] [--checker spheres|fcl] [--task-time-limit S] [--top-down-only] [--planner-only] [--compare-arms] [--arm-search N] [--polish N] [--timing blend|stop] [--max-deviation R] [--margin M] "
+                     "[--seed N] [--attempts N] [--fallback-attempts N] [--checker spheres|fcl] [--task-time-limit S] [--top-down-only] [--planner-only] [--compare-arms] [--arm-search N] [--polish N] [--timing blend|stop] [--max-deviation R] [--margin M] "
                      "[--approach-height M] [--strict-margin] [--sample-period S] [--threads K] "
                      "[--out DIR] [--html FILE.html] [--quiet]",
                      "Builds the scenario's goal tower: decides the moves, plans every motion, times the trajectory and\n"
@@ -223,6 +226,10 @@ int runSolve(const std::vector<std::string>& args) {
   task.arm_search = vm["arm-search"].as<int>();
   if (task.arm_search < 0 || task.arm_search > 100000)
     throw UsageError("--arm-search: expected a number of solves from 0 to 100000, got " + std::to_string(task.arm_search));
+  task.fallback_attempts = vm["fallback-attempts"].as<int>();
+  if (task.fallback_attempts < 1 || task.fallback_attempts > 64)
+    throw UsageError("--fallback-attempts: expected a whole number from 1 to 64, got " +
+                     std::to_string(task.fallback_attempts));
   task.polish = vm["polish"].as<int>();
   if (task.polish < 0 || task.polish > 100000)
     throw UsageError("--polish: expected a number of timings from 0 to 100000, got " + std::to_string(task.polish));

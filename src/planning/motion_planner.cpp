@@ -72,10 +72,10 @@ void shorten(og::PathSimplifier& simplifier, og::PathGeometric& path) {
   }
 }
 
-// The seed of each attempt: the first is options.seed itself (one attempt is the single run it always was).
-std::vector<std::uint64_t> attemptSeeds(const PlanOptions& options) {
-  std::vector<std::uint64_t> seeds{options.seed};
-  for (int k = 1; k < options.attempts; ++k) seeds.push_back(deriveSeed(options.seed, static_cast<std::uint64_t>(k)));
+// The seed of each of `attempts` attempts: the first is `seed` itself (one attempt is the single run it always was).
+std::vector<std::uint64_t> attemptSeeds(std::uint64_t seed, int attempts) {
+  std::vector<std::uint64_t> seeds{seed};
+  for (int k = 1; k < attempts; ++k) seeds.push_back(deriveSeed(seed, static_cast<std::uint64_t>(k)));
   return seeds;
 }
 
@@ -289,7 +289,7 @@ PlanResult planMotion(std::shared_ptr<const CollisionChecker> checker, const Joi
     return result;
   }
 
-  const std::vector<std::uint64_t> seeds = attemptSeeds(options);
+  std::vector<std::uint64_t> seeds = attemptSeeds(options.seed, options.attempts);
   // One finished attempt: planned, simplified and, when it solved, partially shortcut and costed (only when there
   // is something to compare with: one attempt stays one planner run).
   struct Attempt {
@@ -297,39 +297,56 @@ PlanResult planMotion(std::shared_ptr<const CollisionChecker> checker, const Joi
     double cost = 0.0;
     bool ran = false;
   };
-  const auto run = [&](std::size_t k) {
+  const auto costOf = [&](const PlanResult& r) {
+    return options.path_cost ? options.path_cost(r.waypoints) : r.path_length;
+  };
+  const auto run = [&](std::size_t k, bool direct_first, bool costed) {
     PlanOptions one = options;
     one.seed = seeds[k];
     PlanningSetup setup;
-    Attempt a{planOnce(checker, from, to, one, seeds.size() == 1 && options.direct_first, setup), 0.0, true};
+    Attempt a{planOnce(checker, from, to, one, direct_first, setup), 0.0, true};
     // Each attempt is compared finished: the partial shortcuts change a path's time more than its length.
     if (a.result.solved() && !a.result.direct && options.simplify && options.partial_shortcuts > 0)
       partiallyShortcut(setup, one, a.result);
-    if (a.result.solved() && seeds.size() > 1)
-      a.cost = options.path_cost ? options.path_cost(a.result.waypoints) : a.result.path_length;
+    if (a.result.solved() && costed) a.cost = costOf(a.result);
     return a;
   };
-  if (seeds.size() == 1) {
-    result = run(0).result;
-    result.attempts = 1;
-    return result;
-  }
-  // Several: the straight motion first (no path is shorter or faster), then every attempt side by side, each
-  // without it. Gathered in order, whichever thread finished first: the first of equal costs is kept, and a
-  // failed attempt leaves the others to solve.
   PlanResult direct;
-  if (options.direct_first) {
-    PlanningSetup setup;
-    direct = planOnce(checker, from, to, options, true, setup, true);
-    if (direct.solved()) {
-      direct.attempts = 1;
-      return direct;
+  std::vector<Attempt> attempts;
+  if (seeds.size() == 1) {
+    Attempt first = run(0, options.direct_first, false);
+    // Only a planner's path is worth more runs: the straight motion is the shortest, and a via-point path is
+    // found again by most seeds. The first run is the first attempt, so the path kept is never slower.
+    if (!first.result.solved() || first.result.method != PlanResult::Method::Planner ||
+        options.fallback_attempts <= 1) {
+      first.result.attempts = 1;
+      return std::move(first.result);
     }
+    first.cost = costOf(first.result);
+    seeds = attemptSeeds(options.seed, options.fallback_attempts);
+    attempts.resize(seeds.size());
+    attempts[0] = std::move(first);
+    parallelFor(attempts.size() - 1, options.attempt_threads, [&](std::size_t k) {
+      if (!cancelRequested()) attempts[k + 1] = run(k + 1, false, true);
+    });
+  } else {
+    // Several: the straight motion first (no path is shorter or faster), then every attempt side by side, each
+    // without it.
+    if (options.direct_first) {
+      PlanningSetup setup;
+      direct = planOnce(checker, from, to, options, true, setup, true);
+      if (direct.solved()) {
+        direct.attempts = 1;
+        return direct;
+      }
+    }
+    attempts.resize(seeds.size());
+    parallelFor(attempts.size(), options.attempt_threads, [&](std::size_t k) {
+      if (!cancelRequested()) attempts[k] = run(k, false, true);
+    });
   }
-  std::vector<Attempt> attempts(seeds.size());
-  parallelFor(attempts.size(), options.attempt_threads, [&](std::size_t k) {
-    if (!cancelRequested()) attempts[k] = run(k);
-  });
+  // Gathered in order, whichever thread finished first: the first of equal costs is kept, and a failed attempt
+  // leaves the others to solve.
   double planning = direct.planning_time, simplifying = 0.0, best_cost = 0.0;
   std::uint64_t checks = direct.validity_checks, motions = direct.motion_checks, queries = direct.displacement_queries;
   int ran = 0;

@@ -145,14 +145,9 @@ std::vector<JointVector> zoneFrom(const std::vector<ToolLine>& lines, bool grasp
   return zone;
 }
 
-// A straight tool motion: one tool line, or for a side grasp a horizontal and a vertical one in turn.
-PlannedMotion toolMotion(const std::shared_ptr<const RobotModel>& robot, const std::vector<ToolLine>& lines,
-                         std::shared_ptr<const CollisionChecker> checker, MotionKind kind, int move,
-                         const TaskOptions& options) {
-  PlannedMotion m;
-  m.record.kind = kind;
-  m.record.method = MotionMethod::ToolLine;
-  m.record.status = "valid";
+// The timed segments of a straight tool motion (toolMotion's).
+std::vector<PathSegment> toolSegments(const std::shared_ptr<const RobotModel>& robot, const std::vector<ToolLine>& lines,
+                                      MotionKind kind, int move, const TaskOptions& options) {
   const bool grasp_at_end = endsAtGrasp(kind);
   // Tool travel between each line and the grasp: the straight zone is measured from the grasp along all the lines
   // (as zoneFrom reads it), so that a side grasp's long line past its short vertical one is free beyond the zone.
@@ -161,21 +156,36 @@ PlannedMotion toolMotion(const std::shared_ptr<const RobotModel>& robot, const s
     const std::size_t i = grasp_at_end ? lines.size() - 1 - k : k;
     before_grasp[i] = before_grasp[grasp_at_end ? i + 1 : i - 1] + lines[grasp_at_end ? i + 1 : i - 1].length();
   }
-  m.waypoints.push_back(lines.front().qFrom());
+  std::vector<PathSegment> segments;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const ToolLine& line = lines[i];
     const bool last = i + 1 == lines.size();
-    m.record.path_length += jointDistance(line.qFrom(), line.qTo());
-    m.waypoints.push_back(line.qTo());
     std::vector<PathSegment> part;
     if (options.timing.blend)
       part = toolChords(line, grasp_at_end, grasp_at_end && last, last, options.straight_height - before_grasp[i],
                         toString(kind), move);
     else
       part.push_back(lineSegment(robot, line, toString(kind), move));
-    for (PathSegment& segment : part) m.segments.push_back(std::move(segment));
+    for (PathSegment& segment : part) segments.push_back(std::move(segment));
   }
-  m.zone = zoneFrom(lines, grasp_at_end, options.straight_height);
+  return segments;
+}
+
+// A straight tool motion: one tool line, or for a side grasp a horizontal and a vertical one in turn.
+PlannedMotion toolMotion(const std::shared_ptr<const RobotModel>& robot, const std::vector<ToolLine>& lines,
+                         std::shared_ptr<const CollisionChecker> checker, MotionKind kind, int move,
+                         const TaskOptions& options) {
+  PlannedMotion m;
+  m.record.kind = kind;
+  m.record.method = MotionMethod::ToolLine;
+  m.record.status = "valid";
+  m.waypoints.push_back(lines.front().qFrom());
+  for (const ToolLine& line : lines) {
+    m.record.path_length += jointDistance(line.qFrom(), line.qTo());
+    m.waypoints.push_back(line.qTo());
+  }
+  m.segments = toolSegments(robot, lines, kind, move, options);
+  m.zone = zoneFrom(lines, endsAtGrasp(kind), options.straight_height);
   m.checker = std::move(checker);
   return m;
 }
@@ -346,12 +356,13 @@ std::vector<PathSegment> lastChord(const PlannedMotion& line) {
 }
 
 // The chord a transfer's attempts are timed with (planTransfer's `before` and `after`): the first or the last of
-// the tool lines it runs into or from; none when there is a single attempt, as there is nothing to compare.
+// the tool lines it runs into or from; none when no attempts can be compared.
 std::vector<PathSegment> attemptChord(const TaskContext& c, const std::vector<ToolLine>& lines, MotionKind kind,
                                       int move, bool first) {
-  if (c.options->plan.attempts <= 1) return {};
-  const PlannedMotion line = toolMotion(c.robot, lines, nullptr, kind, move, *c.options);
-  return first ? firstChord(line) : lastChord(line);
+  if (c.options->plan.attempts <= 1 && c.options->fallback_attempts <= 1) return {};
+  std::vector<PathSegment> segments = toolSegments(c.robot, lines, kind, move, *c.options);
+  if (segments.empty()) return {};
+  return {std::move(first ? segments.front() : segments.back())};
 }
 
 // A pick and a place with the transfers to them.
@@ -496,6 +507,7 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   plan.via_points = context.options->planner_only ? 0 : kTransferViaPoints;
   plan.threads = viaPointThreads(*context.options);  // the timing and the re-check work on the waypoints and the timed trajectory
   plan.attempt_threads = context.options->threads;   // attempts side by side: each on one thread, with its via points
+  plan.fallback_attempts = context.options->fallback_attempts;
   // Several attempts are compared by the time the arm takes, as the polish times a transfer, not by their length
   // in joint space: the shortest path is often not the fastest (seed-5: four attempts kept by length take 1.0 s
   // longer than one).

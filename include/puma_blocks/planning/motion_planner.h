@@ -43,6 +43,10 @@ struct PlanOptions {
   /// ends the search before any run. A run that fails leaves the others to solve. More attempts: better paths,
   /// longer planning.
   int attempts = 1;
+  /// With a single attempt whose path came from the planner (`direct_first` and `via_points` found none), this
+  /// many attempts in all, that first one among them, compared by `path_cost` as `attempts` are. A planner's path
+  /// wanders, and where the straight motion and the via points fail a transfer is slowest; 1: none.
+  int fallback_attempts = 1;
   /// What the attempts are compared by, lower is better (the first attempt wins ties); empty: the joint-space
   /// length (pathLength). Called on the simplified waypoints, start and goal included, from any thread (see
   /// attempt_threads): it must be safe to call concurrently.
@@ -86,7 +90,7 @@ struct PlanResult {
   /// How the path was found: the straight motion, a via point (PlanOptions::via_points), or the planner.
   enum class Method { Direct, ViaPoint, Planner };
   Method method = Method::Planner;  ///< how `waypoints` was found
-  int attempts = 0;                    ///< planner runs made (PlanOptions::attempts; 1 when the straight motion was free, fewer when interrupted)
+  int attempts = 0;                    ///< planner runs made (PlanOptions::attempts or fallback_attempts; 1 when the straight motion was free, fewer when interrupted)
 
   bool solved() const { return status == Status::Exact; }
 };

@@ -74,6 +74,11 @@ struct TaskOptions {
   /// 1,000 to 62.9 s. With arm_search the tries are solved without it, and the arms kept are solved again with it
   /// (polishSearchedArms).
   int polish = 0;
+  /// Planner runs a transfer gets in all where its single run's path came from the planner (the straight motion
+  /// and the via points found none; PlanOptions::fallback_attempts), the fastest kept as plan.attempts keeps it;
+  /// 1: none. The 29 scenes of benchmarks/motion_quality.py, seeds 1 to 3: 4,423.5 s of motion to 4,377.8 s, seed-5
+  /// untouched (it plans no transfer with the planner).
+  int fallback_attempts = 4;
   bool return_home = true;           ///< end with a transfer back to the start configuration
   KinematicLimits limits;            ///< joint velocity / acceleration limits for timing
   TimingOptions timing = taskTiming();  ///< sampling period, blending
