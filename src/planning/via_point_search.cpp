@@ -119,14 +119,20 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
   std::optional<std::vector<JointVector>> found;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                               std::chrono::duration<double>(options.time_limit));
+  const auto samples = static_cast<std::size_t>(std::max(0, options.samples_per_spread));
+  std::vector<Candidate> drawn, candidates;
+  std::vector<std::pair<double, std::uint32_t>> by_length;  // (length, index drawn)
+  drawn.reserve(samples);
+  candidates.reserve(samples);
+  by_length.reserve(samples);
   for (double spread : options.spreads) {
-    std::vector<Candidate> candidates;
-    for (int k = 0; k < options.samples_per_spread; ++k) {
+    drawn.clear();
+    for (std::size_t k = 0; k < samples; ++k) {
       // Three shapes of detour, in turn: one via point off the midpoint in every joint; one off it in the first
       // three joints only (they place the wrist: a detour round an obstacle is mostly the arm drawn in or
       // lifted, and a wrist left on the straight line adds no length); and "draw in, turn, reach out": the same
       // offset of the first three joints added at both ends.
-      const int shape = k % 3;
+      const auto shape = static_cast<int>(k % 3);
       JointVector offset{};
       for (std::size_t j = 0; j < (shape == 0 ? kDof : 3); ++j) offset[j] = spread * normal(rng);
       auto place = [&](const JointVector& q) {
@@ -150,10 +156,15 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
         previous = c.vias[i];
       }
       c.length += jointDistance(previous, to);
-      candidates.push_back(std::move(c));
+      drawn.push_back(c);
     }
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [](const Candidate& x, const Candidate& y) { return x.length < y.length; });
+    // In order of length, the first drawn first among equals (a stable sort); sorted as (length, index) pairs,
+    // not the 112-byte candidates themselves (seed-5's solve spent 0.75 % of its time moving them).
+    by_length.clear();
+    for (std::size_t k = 0; k < drawn.size(); ++k) by_length.emplace_back(drawn[k].length, static_cast<std::uint32_t>(k));
+    std::sort(by_length.begin(), by_length.end());
+    candidates.clear();
+    for (const auto& [length, k] : by_length) candidates.push_back(drawn[k]);
     // Chunks of candidates side by side; a chunk stops at its first valid candidate, or where one earlier in the
     // order is known valid. The first valid candidate is the path, whichever thread found it first.
     const bool screened = options.screen != nullptr && options.screen->spheres() != nullptr;

@@ -65,10 +65,12 @@ std::optional<ToolLine> ToolLine::make(const RobotModel& model, const Pose& from
   }
   line.q_to_ = previous;
   // The evaluation used later (nearest to the straight joint interpolation) must follow the same branch sheet.
+  JointVector before{};
   for (int i = 0; i <= n; ++i) {
     const std::optional<JointVector> q = line.solve(static_cast<double>(i) / n);
     if (!q) return std::nullopt;
-    if (i > 0 && maxJointDelta(*q, line.solve(static_cast<double>(i - 1) / n).value()) > kMaxJointJump) return std::nullopt;
+    if (i > 0 && maxJointDelta(*q, before) > kMaxJointJump) return std::nullopt;
+    before = *q;
   }
   return line;
 }
