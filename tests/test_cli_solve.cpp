@@ -73,6 +73,42 @@ TEST(CliSolve, ThePageIsTheOneViewWritesForTheSolutionFile) {
   EXPECT_EQ(data["solution"], nlohmann::json::parse(readFile(out + "/solution.json")));
 }
 
+// Beside the wall one transfer of near-wall (seed 1) is the planner's when it is planned once: solution.json says
+// of every transfer how its path was made and how many runs were compared, and the fallback attempts give that
+// one four (--fallback-attempts, 4 by default) and nothing else more than one.
+TEST(CliSolve, EachTransferSaysHowManyRunsWereComparedAndThePlannersGetFour) {
+  const auto transfers = [](const nlohmann::json& solution) {
+    std::vector<std::pair<std::string, int>> out;  // method, planner runs
+    for (const auto& move : solution["moves"])
+      for (const auto& m : move["motions"])
+        if (m.contains("method")) out.emplace_back(m["method"].get<std::string>(), m["planner_runs"].get<int>());
+    return out;
+  };
+  std::vector<std::vector<std::pair<std::string, int>>> runs;
+  for (const char* fallback : {"1", "4"}) {
+    const std::string dir = tempDir(std::string("fallback_") + fallback);
+    const auto r = runCli("solve scenarios/near-wall.yaml --quiet --fallback-attempts " + std::string(fallback) +
+                              " --out '" + dir + "'",
+                          "fallback");
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    runs.push_back(transfers(nlohmann::json::parse(readFile(dir + "/solution.json"))));
+    ASSERT_FALSE(runs.back().empty());
+  }
+  int planner = 0;
+  for (const auto& [method, n] : runs[0]) {
+    EXPECT_EQ(n, 1) << method;
+    planner += method == "planner";
+  }
+  ASSERT_GT(planner, 0) << "near-wall planned no transfer with the planner: the test shows nothing";
+  int four = 0;
+  for (const auto& [method, n] : runs[1]) {
+    EXPECT_TRUE(n == 1 || n == 4) << method << " " << n;
+    if (n == 4) ++four;
+    else EXPECT_NE(method, "planner") << "a planner's path compared over one run";
+  }
+  EXPECT_GT(four, 0);
+}
+
 TEST(CliSolve, BadInputExitsTwoAndWritesNothing) {
   const std::string out = tempDir("solve_bad");
   EXPECT_EQ(runCli("solve scenarios/seed-5-two-stacks.yaml --strategy fastest --out '" + out + "'").code, 2);

@@ -30,7 +30,10 @@ Json motionJson(const MotionRecord& m) {
             {"planning_time_s", m.planning_time_s}, {"path_length", m.path_length}, {"t_start", m.t_start},
             {"t_end", m.t_end},     {"joint_length_rad", m.joint_length}, {"tool_length_m", m.tool_length},
             {"min_clearance_m", m.min_clearance}};
-  if (!line) j["method"] = toString(m.method);
+  if (!line) {
+    j["method"] = toString(m.method);
+    j["planner_runs"] = m.planner_runs;
+  }
   if (!m.message.empty()) j["message"] = m.message;
   return j;
 }

@@ -530,6 +530,7 @@ PlannedMotion planTransfer(TaskContext& context, const WorldState& world, const 
   m.record.planner = plan.planner;
   m.record.status = toString(r.status);
   m.record.planning_time_s = r.planning_time + r.simplify_time;  // the search and the shortening
+  m.record.planner_runs = r.attempts;
   m.record.path_length = r.path_length;
   m.record.message = r.message;
   m.record.method = r.method == PlanResult::Method::Direct     ? MotionMethod::Direct

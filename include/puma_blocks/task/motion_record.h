@@ -35,6 +35,9 @@ struct MotionRecord {
   double polish_time_s = 0.0;   ///< s: transfers with TaskOptions::polish, what the polish took (in planning_time_s)
   double polish_saved_s = 0.0;  ///< s: what the polish took off the transfer's span, as polishForTime timed it
   int polish_timings = 0;       ///< candidate paths the polish timed
+  /// Transfers: the runs whose paths were compared (PlanResult::attempts: 1, or TaskOptions::plan.attempts, or
+  /// TaskOptions::fallback_attempts where the planner made the path); 0 for tool lines.
+  int planner_runs = 0;
   double t_start = 0.0, t_end = 0.0;  ///< s, in the timed trajectory (blend arcs shared with a neighbour included)
   double joint_length = 0.0;     ///< rad, joint space, of what is executed (blends included; shared arcs split)
   double tool_length = 0.0;      ///< m, of the tool point, of what is executed
