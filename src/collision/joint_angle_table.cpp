@@ -69,19 +69,15 @@ void appendPose(const Pose& p, std::vector<double>& key) {
     for (int c = 0; c < 4; ++c) key.push_back(p.matrix()(r, c));
 }
 
-// What the table depends on: the shapes, the clearance and the relative motion, which the relative poses at
-// two angles (0 and 1 rad) fix: the second is the first turned about the joint's axis by 1 rad.
-std::vector<double> tableKey(const RobotModel& robot, const MovingShape& a, const MovingShape& b, int joint,
-                             double clearance) {
+// What the distances at the cells' ends depend on: the shapes and the relative motion, which the relative poses
+// at two angles (0 and 1 rad) fix: the second is the first turned about the joint's axis by 1 rad. A table
+// depends on these, the joint's limits and its clearance (tableKey).
+std::vector<double> motionKey(const RobotModel& robot, const MovingShape& a, const MovingShape& b, int joint) {
   std::vector<double> key;
   for (const MovingShape* s : {&a, &b}) {
     key.push_back(static_cast<double>(s->primitive.type));
     for (int k = 0; k < 3; ++k) key.push_back(s->primitive.size[k]);
   }
-  key.push_back(clearance);
-  const Joint& limits = robot.joints()[static_cast<std::size_t>(joint)];
-  key.push_back(limits.lower);
-  key.push_back(limits.upper);
   for (const double angle : {0.0, 1.0}) {
     const auto [pa, pb] = shapePoses(robot, a, b, joint, angle);
     appendPose(Pose(pa.inverse() * pb), key);
@@ -89,17 +85,36 @@ std::vector<double> tableKey(const RobotModel& robot, const MovingShape& a, cons
   return key;
 }
 
+std::vector<double> tableKey(const std::vector<double>& motion, const RobotModel& robot, int joint, double clearance) {
+  std::vector<double> key = motion;
+  key.push_back(clearance);
+  const Joint& limits = robot.joints()[static_cast<std::size_t>(joint)];
+  key.push_back(limits.lower);
+  key.push_back(limits.upper);
+  return key;
+}
+
+// The distances at the cells' ends of one relative motion, NaN where not yet computed.
+using CellDistances = std::vector<double>;
+
 // Marks cells [begin, end) apart where the distances at the ends bound the distance above the clearance, and
 // splits the interval where they cannot decide. Between two angles w apart with distances d0 and d1, the
 // distance is at least (d0 + d1 - speed w) / 2 and at most (d0 + d1 + speed w) / 2.
 class TableBuilder {
  public:
-  TableBuilder(const RobotModel& robot, const MovingShape& a, const MovingShape& b, int joint, double clearance)
+  // `known`: distances at the cells' ends already computed for this motion (another clearance's table), or
+  // empty; distances() gives them back with this table's.
+  TableBuilder(const RobotModel& robot, const MovingShape& a, const MovingShape& b, int joint, double clearance,
+               CellDistances known)
       : robot_(robot), a_(a), b_(b), joint_(joint), clearance_(clearance),
         speed_(pointSpeed(robot, (a.joints >> joint) & 1u ? a : b, joint)),
         lower_(robot.joints()[static_cast<std::size_t>(joint)].lower),
         upper_(robot.joints()[static_cast<std::size_t>(joint)].upper),
-        distance_(JointAngleTable::kCells + 1, std::numeric_limits<double>::quiet_NaN()) {}
+        distance_(known.size() == JointAngleTable::kCells + 1
+                      ? std::move(known)
+                      : CellDistances(JointAngleTable::kCells + 1, std::numeric_limits<double>::quiet_NaN())) {}
+
+  const CellDistances& distances() const { return distance_; }
 
   JointAngleTable build() {
     table_.apart.assign(JointAngleTable::kCells, 0);
@@ -169,18 +184,32 @@ class TableBuilder {
   double clearance_;
   double speed_;
   double lower_, upper_;  // the joint's limits
-  std::vector<double> distance_;  // at the cells' ends, NaN until computed
+  CellDistances distance_;  // at the cells' ends, NaN until computed
   JointAngleTable table_;
 };
 
 struct TableCache {
   std::mutex mutex;
   std::vector<std::pair<std::vector<double>, std::shared_ptr<const JointAngleTable>>> tables;
+  // By motionKey: a solve builds each pair's table at two clearances (the self padding of the tool lines and of
+  // the transfers), and the second finds most of its distances computed (seed-5: 284 FCL distances, not 460).
+  std::vector<std::pair<std::vector<double>, CellDistances>> distances;
 };
 
 TableCache& tableCache() {
   static TableCache cache;
   return cache;
+}
+
+// Adds what `computed` knows to the cache's distances of `motion` (the caller holds the lock).
+void rememberDistances(TableCache& cache, const std::vector<double>& motion, const CellDistances& computed) {
+  for (auto& [key, distances] : cache.distances) {
+    if (key != motion) continue;
+    for (std::size_t i = 0; i < distances.size(); ++i)
+      if (std::isnan(distances[i])) distances[i] = computed[i];
+    return;
+  }
+  if (cache.distances.size() < kMaxCachedTables) cache.distances.emplace_back(motion, computed);
 }
 
 }  // namespace
@@ -209,16 +238,23 @@ PairMotion pairMotion(const RobotModel& robot, const MovingShape& a, const Movin
 
 std::shared_ptr<const JointAngleTable> jointAngleTable(const RobotModel& robot, const MovingShape& a,
                                                        const MovingShape& b, int joint, double clearance) {
-  const std::vector<double> key = tableKey(robot, a, b, joint, clearance);
+  const std::vector<double> motion = motionKey(robot, a, b, joint);
+  const std::vector<double> key = tableKey(motion, robot, joint, clearance);
   TableCache& cache = tableCache();
+  CellDistances known;
   {
     std::lock_guard<std::mutex> lock(cache.mutex);
     for (const auto& entry : cache.tables)
       if (entry.first == key) return entry.second;
+    for (const auto& entry : cache.distances)
+      if (entry.first == motion) known = entry.second;
   }
-  // Computed outside the lock: two threads may both compute one table, and get equal ones.
-  auto table = std::make_shared<const JointAngleTable>(TableBuilder(robot, a, b, joint, clearance).build());
+  // Computed outside the lock: two threads may both compute one table, and get equal ones (a distance is the same
+  // whoever computes it, so the tables do not depend on which was cached first).
+  TableBuilder builder(robot, a, b, joint, clearance, std::move(known));
+  auto table = std::make_shared<const JointAngleTable>(builder.build());
   std::lock_guard<std::mutex> lock(cache.mutex);
+  rememberDistances(cache, motion, builder.distances());
   for (const auto& entry : cache.tables)
     if (entry.first == key) return entry.second;
   if (cache.tables.size() < kMaxCachedTables) cache.tables.emplace_back(key, table);
