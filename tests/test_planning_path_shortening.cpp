@@ -261,6 +261,20 @@ TEST(PathShortening, MoreAttemptsNeverGiveALongerPath) {
   }
 }
 
+// What each of `attempts` attempts of planMotion plans, run alone: the k-th seeded as planMotion seeds it, the
+// first with the straight motion tried first.
+std::vector<PlanResult> singleRuns(const std::shared_ptr<const CollisionChecker>& checker, const JointVector& from,
+                                   const JointVector& to, const PlanOptions& o, int attempts) {
+  std::vector<PlanResult> singles;
+  for (int k = 0; k < attempts; ++k) {
+    PlanOptions one = o;
+    one.seed = k == 0 ? o.seed : deriveSeed(o.seed, static_cast<std::uint64_t>(k));
+    one.direct_first = k == 0;
+    singles.push_back(planMotion(checker, from, to, one));
+  }
+  return singles;
+}
+
 // Attempts are compared by PlanOptions::path_cost when one is given, each finished (partial shortcuts included):
 // the path kept is the one the single run of the cheapest attempt's seed gives, the first of equals. Checked with
 // the length and with a cost that prefers long paths, so that the two choices differ in some seed.
@@ -271,14 +285,8 @@ TEST(PathShortening, AttemptsKeepThePathOfLeastCost) {
   int differ = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     PlanOptions o = testing_support::viaPointOptions(seed);
-    std::vector<PlanResult> singles;
-    for (int k = 0; k < kAttempts; ++k) {
-      PlanOptions one = o;
-      one.seed = k == 0 ? seed : deriveSeed(seed, static_cast<std::uint64_t>(k));
-      one.direct_first = k == 0;
-      singles.push_back(planMotion(checker, from, to, one));
-      ASSERT_TRUE(singles.back().solved()) << "seed " << seed << " attempt " << k;
-    }
+    const std::vector<PlanResult> singles = singleRuns(checker, from, to, o, kAttempts);
+    for (int k = 0; k < kAttempts; ++k) ASSERT_TRUE(singles[k].solved()) << "seed " << seed << " attempt " << k;
     std::vector<std::size_t> chosen;
     for (const auto& cost : {std::function<double(const std::vector<JointVector>&)>{},
                              std::function<double(const std::vector<JointVector>&)>(
@@ -313,15 +321,11 @@ TEST(PathShortening, APlannersPathGetsTheFallbackAttemptsAndTheCheapestIsKept) {
     PlanOptions o = testing_support::viaPointOptions(seed);
     o.via_points = 0;
     o.path_cost = cost;
-    std::vector<PlanResult> singles;
+    const std::vector<PlanResult> singles = singleRuns(checker, from, to, o, kAttempts);
     for (int k = 0; k < kAttempts; ++k) {
-      PlanOptions one = o;
-      one.seed = k == 0 ? seed : deriveSeed(seed, static_cast<std::uint64_t>(k));
-      one.direct_first = k == 0;
-      singles.push_back(planMotion(checker, from, to, one));
-      ASSERT_TRUE(singles.back().solved()) << "seed " << seed << " attempt " << k;
-      ASSERT_EQ(singles.back().method, PlanResult::Method::Planner);
-      EXPECT_EQ(singles.back().attempts, 1);
+      ASSERT_TRUE(singles[k].solved()) << "seed " << seed << " attempt " << k;
+      ASSERT_EQ(singles[k].method, PlanResult::Method::Planner);
+      EXPECT_EQ(singles[k].attempts, 1);
     }
     std::size_t expected = 0;
     for (std::size_t k = 1; k < singles.size(); ++k)
