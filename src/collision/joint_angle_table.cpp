@@ -247,7 +247,10 @@ std::shared_ptr<const JointAngleTable> jointAngleTable(const RobotModel& robot, 
     for (const auto& entry : cache.tables)
       if (entry.first == key) return entry.second;
     for (const auto& entry : cache.distances)
-      if (entry.first == motion) known = entry.second;
+      if (entry.first == motion) {
+        known = entry.second;
+        break;
+      }
   }
   // Computed outside the lock: two threads may both compute one table, and get equal ones (a distance is the same
   // whoever computes it, so the tables do not depend on which was cached first).

@@ -315,8 +315,9 @@ PlanResult planMotion(std::shared_ptr<const CollisionChecker> checker, const Joi
   std::vector<Attempt> attempts;
   if (seeds.size() == 1) {
     Attempt first = run(0, options.direct_first, false);
-    // Only a planner's path is worth more runs: the straight motion is the shortest, and a via-point path is
-    // found again by most seeds. The first run is the first attempt, so the path kept is never slower.
+    // Only a planner's path gets more runs: the straight motion is the shortest, and more runs on the via-point
+    // paths too took about twice seed-5's planning for none of its motion (benchmarks/README.md, "More runs
+    // where the planner made the transfer"). The first run is the first attempt: the path kept is never costlier.
     if (!first.result.solved() || first.result.method != PlanResult::Method::Planner ||
         options.fallback_attempts <= 1) {
       first.result.attempts = 1;

@@ -76,7 +76,7 @@ struct TaskOptions {
   int polish = 0;
   /// Planner runs a transfer gets in all where its single run's path came from the planner (the straight motion
   /// and the via points found none; PlanOptions::fallback_attempts), the fastest kept as plan.attempts keeps it;
-  /// 1: none. The 29 scenes of benchmarks/motion_quality.py, seeds 1 to 3: 4,423.5 s of motion to 4,377.8 s, seed-5
+  /// 1: none. The 29 scenes of benchmarks/motion_quality.py, seeds 1 to 3: 4,423.5 s of motion to 4,377.3 s, seed-5
   /// untouched (it plans no transfer with the planner).
   int fallback_attempts = 4;
   bool return_home = true;           ///< end with a transfer back to the start configuration
