@@ -42,14 +42,17 @@ TEST(MoveArms, AnArmAskedForIsTheArmUsedWhereItHasAFreeGrasp) {
   EXPECT_GE(used, 1) << "a block on the open table has a grasp of more than one arm";
 }
 
-// Beside the wall the nearest grasps' arm is not the fastest on several moves (measured on seed 1: 68.2 s -> 62.9 s
-// with 80 solves, 3 changes, -7.8 %).
+// Beside the wall the nearest grasps' arm is not the fastest on several moves (measured on seed 1: 67.6 s -> 62.9 s
+// with 40 solves, 2 changes, -6.9 %; 62.4 s with 80). Each transfer is planned once (no fallback attempts): the
+// search alone is what this measures, and with 80 solves and four planner runs on the tries' planner transfers
+// the test ran past its 240 s under ASan and UBSan.
 TEST(ArmSearch, ShortensTheMotionBesideTheWallAndStaysSound) {
   Fixture f = load("near-wall");
+  f.options.fallback_attempts = 1;
   const TaskResult plain = solveTask(f.robot, f.scenario, f.matrix, f.options);
   ASSERT_TRUE(plain.solved) << plain.failure;
   EXPECT_EQ(plain.arm_search.solves, 0);
-  f.options.arm_search = 80;
+  f.options.arm_search = 40;
   std::vector<std::string> changes;  // the progress lines of the changes kept
   f.options.progress = [&changes](const std::string& line) {
     if (line.rfind("arm search: move ", 0) == 0) changes.push_back(line);
@@ -59,7 +62,7 @@ TEST(ArmSearch, ShortensTheMotionBesideTheWallAndStaysSound) {
   EXPECT_EQ(static_cast<int>(changes.size()), r.arm_search.changes);
   test::expectTrajectorySound(f, r);
   EXPECT_EQ(r.moves.size(), plain.moves.size());
-  EXPECT_LE(r.arm_search.solves, 80);
+  EXPECT_LE(r.arm_search.solves, 40);
   EXPECT_GE(r.arm_search.changes, 1);
   EXPECT_DOUBLE_EQ(r.arm_search.initial_duration_s, plain.duration_s);
   EXPECT_LT(r.duration_s, 0.95 * plain.duration_s);
