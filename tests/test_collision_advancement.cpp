@@ -1,7 +1,8 @@
 // ArmMotionValidator with conservative advancement (built with the collision checker) against the validator
 // that checks every state (built with the reach bounds only) and against a check 10 times finer: same answers
 // on random motions, never accepting one with a colliding state, and far fewer validity checks. Checking with
-// the sphere model (the validator built with a SphereChecker) gives the same answers too.
+// the sphere model (the validator built with a SphereChecker) gives the same answers too, and so does each of them
+// checking a first state the validity checker left to it (ArmValidityChecker::Deferral).
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <thread>
 
 #include <ompl/base/ScopedState.h>
 
@@ -248,6 +250,80 @@ TEST(ScreenPolyline, RejectsOnlyWhatTheMotionChecksRejectAndCatchesSome) {
     EXPECT_GT(blocked, 40);
     EXPECT_GT(rejected, blocked / 3) << "the screening caught too few of the blocked polylines";
   });
+}
+
+// OMPL's RRTConnect asks `isValid(s) && checkMotion(s, tree state)` of each new goal-tree state. Under a Deferral
+// the first answers true and the motion validator checks s itself: for each validator the pair must answer as
+// checking s first. The motions start from random states (a third of them colliding) and from states just past
+// the boundary of a collision, whose motion back is free but for them: there the pair is false only because the
+// validator checked the state it was left, which this test fails without.
+TEST(DeferredFirstState, ThePairAnswersAsCheckingTheStateFirst) {
+  onSeedScenes([](const ValidatorSetup& setup) {
+    std::mt19937_64 rng(31);
+    ob::ScopedState<> s1(setup.si), s2(setup.si), last(setup.si);
+    const auto pairAnswers = [&](const ArmMotionValidator& v) {
+      const ArmValidityChecker::Deferral deferral(*setup.validity);
+      return setup.validity->isValid(s1.get()) && v.checkMotion(s1.get(), s2.get());
+    };
+    int colliding = 0, only_the_first = 0;
+    for (int k = 0; k < 300; ++k) {
+      JointVector a = test::randomConfiguration(*puma(), rng), b = test::randomConfiguration(*puma(), rng);
+      if (k % 2 == 1) {
+        // From a free state towards b: the first colliding state at 1/1000 of the way, back to the free one.
+        if (!setup.checker->isValid(a)) continue;
+        JointVector hit = a;
+        bool found = false;
+        for (int i = 1; !found && i <= 1000; ++i) {
+          for (std::size_t j = 0; j < kDof; ++j) hit[j] = a[j] + (b[j] - a[j]) * i / 1000.0;
+          found = !setup.checker->isValid(hit);
+        }
+        if (!found) continue;
+        b = a;
+        a = hit;
+      } else {
+        for (std::size_t j = 0; j < kDof; ++j) b[j] = a[j] + 0.1 * (b[j] - a[j]);
+      }
+      fromJointVector(a, s1.get());
+      fromJointVector(b, s2.get());
+      const bool first = setup.validity->validNow(s1.get());
+      const bool rest = setup.every_state->checkMotion(s1.get(), s2.get());
+      colliding += !first;
+      only_the_first += !first && rest;
+      for (const ArmMotionValidator* v : {setup.every_state.get(), setup.advancing.get(), setup.raked.get()})
+        EXPECT_EQ(pairAnswers(*v), first && rest) << "motion " << k;
+      // The sequential form too: a first state left unchecked and colliding ends the motion at its start.
+      const ArmValidityChecker::Deferral deferral(*setup.validity);
+      ASSERT_TRUE(setup.validity->isValid(s1.get()));
+      std::pair<ob::State*, double> last_valid{last.get(), -1.0};
+      const bool sequential = setup.advancing->checkMotion(s1.get(), s2.get(), last_valid);
+      EXPECT_EQ(sequential, first && rest) << "motion " << k;
+      if (!first) {
+        EXPECT_EQ(last_valid.second, 0.0);
+      }
+    }
+    EXPECT_GT(colliding, 60);
+    EXPECT_GT(only_the_first, 20);
+  });
+}
+
+// A Deferral holds on the thread that made it only, and not while a motion is checked (Suspension), where the
+// validators check their states through the same validity checker.
+TEST(DeferredFirstState, OtherThreadsAndTheValidatorsOwnChecksAreNotDeferred) {
+  const ValidatorSetup setup(0.0, false);
+  const JointVector through_table = test::degrees(70, 10, -150, 0, 0, 0);
+  ob::ScopedState<> s(setup.si);
+  fromJointVector(through_table, s.get());
+  ASSERT_FALSE(setup.validity->isValid(s.get()));
+  const ArmValidityChecker::Deferral deferral(*setup.validity);
+  EXPECT_TRUE(setup.validity->isValid(s.get()));
+  bool elsewhere = true;
+  std::thread([&] { elsewhere = setup.validity->isValid(s.get()); }).join();
+  EXPECT_FALSE(elsewhere);
+  {
+    const ArmValidityChecker::Suspension suspension;
+    EXPECT_FALSE(setup.validity->isValid(s.get()));
+  }
+  EXPECT_TRUE(setup.validity->isValid(s.get()));
 }
 
 TEST(ConservativeAdvancement, AFreeMotionFarFromEverythingNeedsFewChecks) {

@@ -18,6 +18,7 @@
 #include "puma_blocks/planning/joint_space.h"
 #include "puma_blocks/planning/motion_planner.h"
 #include "puma_blocks/planning/planner_registry.h"
+#include "puma_blocks/planning/planning_setup.h"
 
 namespace puma_blocks {
 namespace {
@@ -147,6 +148,42 @@ TEST(MotionPlanner, InvalidEndpointsAreReportedNotPlanned) {
   outside[1] = 10.0;
   EXPECT_EQ(planMotion(scene().checker, outside, aboveDestination(), options).status,
             PlanResult::Status::InvalidStart);
+}
+
+// RRTConnect leaves its goal tree's new states to the motion validator (ArmValidityChecker::Deferral), under which
+// isValid() answers true; it checks the start and the goal first, so an invalid one is still refused as OMPL
+// refuses it, not planned from. Called on the planner directly: planMotion refuses such endpoints before.
+TEST(MotionPlanner, RrtConnectLeavingStatesToTheValidatorStillRefusesInvalidEndpoints) {
+  const JointVector through_table = testing_support::degrees(70, 10, -150, 0, 0, 0);
+  ASSERT_FALSE(scene().checker->isValid(through_table));
+  PlanOptions options;
+  for (const bool bad_start : {true, false}) {
+    const PlanningSetup setup = makePlanningSetup(scene().checker, bad_start ? through_table : aboveBlocks(),
+                                                  bad_start ? aboveDestination() : through_table, options);
+    const ompl::base::PlannerStatus status = setup.planner->solve(0.5);
+    EXPECT_FALSE(setup.simple->getProblemDefinition()->hasExactSolution()) << (bad_start ? "start" : "goal");
+    if (bad_start) {
+      EXPECT_EQ(status, ompl::base::PlannerStatus::INVALID_START);
+    }
+  }
+  const PlanningSetup good = makePlanningSetup(scene().checker, aboveBlocks(), aboveDestination(), options);
+  EXPECT_EQ(good.planner->solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+}
+
+// The two checkers answer every state and motion alike (the spheres only screen, FCL decides), so RRTConnect plans
+// the same paths with either, and every state of them is valid: across the wall, seeds 1 to 10.
+TEST(MotionPlanner, SpheresAndFclPlanTheSamePaths) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    PlanOptions options;
+    options.seed = seed;
+    options.checker = StateChecker::Spheres;
+    const PlanResult spheres = planMotion(scene().checker, aboveBlocks(), aboveDestination(), options);
+    options.checker = StateChecker::Fcl;
+    const PlanResult fcl = planMotion(scene().checker, aboveBlocks(), aboveDestination(), options);
+    ASSERT_TRUE(spheres.solved() && fcl.solved()) << "seed " << seed;
+    EXPECT_EQ(spheres.waypoints, fcl.waypoints) << "seed " << seed;
+    for (const JointVector& q : fcl.dense) ASSERT_TRUE(scene().checker->isValid(q)) << "seed " << seed;
+  }
 }
 
 TEST(MotionPlanner, SameSeedSamePath) {

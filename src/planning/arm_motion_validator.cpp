@@ -21,6 +21,9 @@ namespace {
 // an eighth for the same paths; RRT's rose a little, its s2 colliding more often (benchmarks/README.md).
 constexpr double kProbes[] = {0.75, 0.5, 0.875, 1.0, 0.25, 0.625, 0.375, 0.125};
 constexpr double kProbeOrder[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
+// The probe whose lane a state left unchecked by the validity checker takes (ArmValidityChecker::Deferral): the
+// one nearest s1, whose neighbourhood s1's own check says most about.
+constexpr double kFirstStateProbe = 0.125;
 // Conservative advancement with the sphere model: where a bound allows fewer than kSmallSkip states either side,
 // the kWindow states about it go to the spheres at once (bisectInterval). Measured on the across-the-wall
 // query (bench_planning's BM_AcrossWallRRTConnectSpheres under callgrind, 200 plans): 2,499.5 M instructions
@@ -100,16 +103,20 @@ ArmMotionValidator::ArmMotionValidator(const ob::SpaceInformationPtr& si,
   spheres_ = std::move(spheres);
 }
 
-bool ArmMotionValidator::collidesAtSphereProbes(const ob::State* s1, const ob::State* s2, unsigned int n) const {
+bool ArmMotionValidator::collidesAtSphereProbes(const ob::State* s1, const ob::State* s2, unsigned int n,
+                                                bool with_first) const {
   constexpr std::size_t kCount = sizeof(kProbes) / sizeof(kProbes[0]);
   static_assert(kCount <= kMaxSearch);
   std::array<JointVector, kCount> qs;
   std::size_t filled = 0;
   const JointVector a = toJointVector(s1), motion = motionOf(a, toJointVector(s2));
   unsigned int previous[kCount] = {};
-  for (const double t : kProbes) {
+  for (double t : kProbes) {
+    if (with_first && t == kFirstStateProbe) t = 0.0;
     const unsigned int i = t == 1.0 ? n : roundedStep(t, n);
-    if (i == 0 || (i >= n && t != 1.0) || std::find(previous, previous + filled, i) != previous + filled) continue;
+    if ((i == 0 && t != 0.0) || (i >= n && t != 1.0) ||
+        std::find(previous, previous + filled, i) != previous + filled)
+      continue;
     previous[filled] = i;
     qs[filled++] = along(a, motion, static_cast<double>(i) / n);
   }
@@ -168,7 +175,8 @@ unsigned int ArmMotionValidator::firstInvalid(const ob::State* s1, const ob::Sta
   return result;
 }
 
-bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::State* s2, unsigned int n) const {
+bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::State* s2, unsigned int n,
+                                                 bool with_first) const {
   const JointVector a = toJointVector(s1), b = toJointVector(s2);
   const JointVector motion = motionOf(a, b);
   // The coarse probes' states are known valid: the unknown states are the (at most 8) intervals between them.
@@ -176,6 +184,7 @@ bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::
   std::size_t count = 0;
   unsigned int lo = 1;
   for (const double t : kProbeOrder) {
+    if (with_first && t == kFirstStateProbe) continue;
     const unsigned int i = roundedStep(t, n);
     if (i < lo || i >= n) continue;
     if (i > lo) pending[count++] = Interval{lo, i - 1};
@@ -330,6 +339,7 @@ bool ArmMotionValidator::collidesAtCoarseProbes(const ob::State* s1, const ob::S
 
 bool ArmMotionValidator::screenPolyline(const JointVector* points, std::size_t count) const {
   if (!spheres_ || count < 2) return true;
+  const ArmValidityChecker::Suspension checked;  // its states are checked through si_
   constexpr std::size_t kBatch = kMaxSearch;
   std::array<JointVector, kBatch> probes;
   std::size_t filled = 0;
@@ -372,15 +382,22 @@ unsigned int ArmMotionValidator::stepCount(const JointVector& a, const JointVect
   return n < 1.0 ? 1u : static_cast<unsigned int>(n);
 }
 
+const ArmValidityChecker* ArmMotionValidator::deferredFirst(const ob::State* s1) const {
+  return ArmValidityChecker::takeDeferred(si_->getStateValidityChecker().get(), s1);
+}
+
 bool ArmMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   checks_.fetch_add(1, std::memory_order_relaxed);
   const JointVector a = toJointVector(s1), b = toJointVector(s2);
   const unsigned int n = stepCount(a, b);
+  const ArmValidityChecker* first = deferredFirst(s1);
+  const ArmValidityChecker::Suspension checked;  // the states of the motion are checked through si_ below
   if (spheres_ && n >= 2)
-    return si_->satisfiesBounds(s2) && !collidesAtSphereProbes(s1, s2, n) &&
-           intermediateStatesValid(s1, s2, n);
+    return si_->satisfiesBounds(s2) && (first == nullptr || si_->satisfiesBounds(s1)) &&
+           !collidesAtSphereProbes(s1, s2, n, first != nullptr) && intermediateStatesValid(s1, s2, n, first != nullptr);
+  if (first != nullptr && !first->validNow(s1)) return false;
   // s2 is checked among the coarse probes (see kProbes).
-  if (checker_ && n >= 2) return !collidesAtCoarseProbes(s1, s2, n) && intermediateStatesValid(s1, s2, n);
+  if (checker_ && n >= 2) return !collidesAtCoarseProbes(s1, s2, n) && intermediateStatesValid(s1, s2, n, false);
   if (!si_->isValid(s2)) return false;
   if (n < 2) return true;
   // Bisection order: check the midpoint of the largest unchecked interval first.
@@ -403,6 +420,13 @@ bool ArmMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) c
 bool ArmMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                      std::pair<ob::State*, double>& last_valid) const {
   checks_.fetch_add(1, std::memory_order_relaxed);
+  const ArmValidityChecker* first = deferredFirst(s1);
+  const ArmValidityChecker::Suspension checked;  // the states of the motion are checked through si_ below
+  if (first != nullptr && !first->validNow(s1)) {
+    last_valid.second = 0.0;
+    if (last_valid.first != nullptr) si_->copyState(last_valid.first, s1);
+    return false;
+  }
   // Sequential order: the caller wants the last valid state before the first collision.
   const JointVector a = toJointVector(s1), b = toJointVector(s2);
   const unsigned int n = stepCount(a, b);

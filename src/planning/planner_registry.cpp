@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/geometric/planners/est/BiEST.h>
@@ -43,6 +44,7 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/planning/arm_validity_checker.h"
 #include "puma_blocks/planning/joint_nearest_neighbors.h"
 #include "puma_blocks/planning/ompl_logging.h"
 
@@ -78,6 +80,26 @@ class FlatRRTConnect : public og::RRTConnect {
       for (int tree = 0; tree < 2; ++tree) ompl::RNG{};
     }
     og::RRTConnect::setup();
+  }
+
+  // Each new state of the goal tree is checked only to check the motion from it next; with the arm's own checkers
+  // the motion validator checks it in that motion's sphere batch instead (ArmValidityChecker::Deferral). The start
+  // and goal are then checked here first, as OMPL would check them: the deferral answers true for them too.
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    const auto* validity = dynamic_cast<const ArmValidityChecker*>(si_->getStateValidityChecker().get());
+    if (validity == nullptr || !endpointsValid(*validity)) return og::RRTConnect::solve(ptc);
+    const ArmValidityChecker::Deferral deferral(*validity);
+    return og::RRTConnect::solve(ptc);
+  }
+
+ private:
+  // Every start state and the goal state valid (a goal of another kind: false, no deferral).
+  bool endpointsValid(const ArmValidityChecker& validity) const {
+    if (!pdef_ || pdef_->getStartStateCount() == 0) return false;
+    for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i)
+      if (!validity.validNow(pdef_->getStartState(i))) return false;
+    const auto* goal = dynamic_cast<const ob::GoalState*>(pdef_->getGoal().get());
+    return goal != nullptr && validity.validNow(goal->getState());
   }
 };
 

@@ -13,6 +13,7 @@
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/collision/sphere_checker.h"
 #include "puma_blocks/common/types.h"
+#include "puma_blocks/planning/arm_validity_checker.h"
 
 namespace puma_blocks {
 
@@ -31,7 +32,9 @@ namespace puma_blocks {
 /// floor(f * n) states on either side of m free (the bound holds both ways), and a state the bound cannot clear
 /// is checked exactly. checkMotion(s1, s2, last_valid), which needs the first invalid state, walks from s1
 /// instead. Either way the answer is the same as checking all n states (never accepting more), with far fewer
-/// checks on long free motions.
+/// checks on long free motions. By OMPL's contract s1 is valid and not checked, except a state the space's
+/// ArmValidityChecker left to the motion from it (ArmValidityChecker::Deferral, as RRTConnect's goal tree asks):
+/// that one is checked with the motion, in its sphere batch where there is one.
 /// Thread safe (counters are atomic).
 class ArmMotionValidator : public ompl::base::MotionValidator {
  public:
@@ -91,7 +94,10 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   };
   // Whether states 1 .. n-1 of s1 -> s2 are all valid: with the sphere model, stretches proven free by the model
   // grown over them (coverStretches); the rest by conservative advancement in bisection order (bisectInterval).
-  bool intermediateStatesValid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
+  // With `with_first`, s1 was left unchecked (ArmValidityChecker::Deferral) and took the place of the probe at
+  // 0.125 (collidesAtSphereProbes), whose state is then left to the stretches.
+  bool intermediateStatesValid(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n,
+                               bool with_first) const;
   // Whether every state of pending[0 .. count) (intervals of the n states of s1 -> s2, a = s1's joints, motion =
   // s2 - s1) is valid: stretches proven free by the sphere model grown over them, the middles of the others
   // checked, down to intervals of kGrownFrom states, which go to bisectInterval. `pending` is its scratch: it
@@ -121,8 +127,12 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   // True when one of a few exact checks spread over the motion's n states (s2 among them, not s1) finds a
   // collision.
   bool collidesAtCoarseProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
-  // The coarse probes' states in one sphere batch, those the spheres call colliding confirmed exactly.
-  bool collidesAtSphereProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n) const;
+  // The coarse probes' states in one sphere batch, those the spheres call colliding confirmed exactly; with
+  // `with_first`, s1 in place of the probe at 0.125.
+  bool collidesAtSphereProbes(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n,
+                              bool with_first) const;
+  // The validity checker that left s1 for this motion to check (ArmValidityChecker::Deferral), or null.
+  const ArmValidityChecker* deferredFirst(const ompl::base::State* s1) const;
 
   std::array<double, kDof> reach_;
   double max_step_;
