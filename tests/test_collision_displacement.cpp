@@ -116,7 +116,8 @@ TEST(SafeMotionFraction, EveryStateUpToTheFractionIsValid) {
 
 // The bound depends on |dq| only, so it holds backwards too (the motion validator bounds from the middle of an
 // interval both ways), and on the whole joint box |x_j - q_j| <= f |dq_j| (the final re-check of a trajectory
-// relies on that); with `enough` it is min(bound, enough): the pairs it stops refining cannot matter.
+// relies on that); with `enough` above 1 it is min(bound, enough): the pairs it stops refining cannot matter.
+// With `enough` up to 1 the shapes' speeds are read where the arm is, so it is at least that and at most enough.
 TEST(SafeMotionFraction, HoldsOnTheWholeJointBoxAndEnoughCapsItExactly) {
   for (const double padding : {0.0, 0.0025}) {
     for (const bool holding : {false, true}) {
@@ -131,10 +132,16 @@ TEST(SafeMotionFraction, HoldsOnTheWholeJointBoxAndEnoughCapsItExactly) {
         ++tested;
         const double f = c.safeMotionFraction(q, dq);
         EXPECT_EQ(c.safeMotionFraction(q, dq, 0.0), 0.0);
-        for (const double enough : {0.5 * f, 2.0 * f, 0.01, 1.0}) {
+        for (const double enough : {0.5 * f, 2.0 * f, 0.01, 1.0, 1.5, 4.0}) {
           if (!(enough > 0.0) || !std::isfinite(enough)) continue;
           const double e = c.safeMotionFraction(q, dq, enough);
-          EXPECT_NEAR(e, std::min(f, enough), 1e-12 * std::max(1.0, enough)) << "f = " << f << ", enough " << enough;
+          const double tolerance = 1e-12 * std::max(1.0, enough);
+          if (enough > 1.0) {
+            EXPECT_NEAR(e, std::min(f, enough), tolerance) << "f = " << f << ", enough " << enough;
+          } else {
+            EXPECT_LE(e, enough) << "f = " << f;
+            EXPECT_GE(e, std::min(f, enough) - tolerance) << "f = " << f << ", enough " << enough;
+          }
           capped += e < f;
         }
         const double end = std::min(f, 1.0);
@@ -154,6 +161,43 @@ TEST(SafeMotionFraction, HoldsOnTheWholeJointBoxAndEnoughCapsItExactly) {
       }
       EXPECT_GT(capped, 100);
     }
+  }
+}
+
+// Capped at 1 or less, the bound reads each shape's distance from the first three joints' axes where the arm is,
+// instead of the farthest it could be over every configuration. Sound on the whole joint box of what it returns
+// (the re-check and the motion validator cap it so), and larger than the uncapped bound where the arm is folded
+// in: on random states of the seed scene within 2 cm of something, by more than 5 % in about half.
+TEST(SafeMotionFraction, CappedItReadsTheArmWhereItIsAndStaysSound) {
+  for (const bool holding : {false, true}) {
+    SCOPED_TRACE(holding ? "holding" : "empty");
+    const CollisionChecker c = checker(0.005, holding);
+    std::mt19937_64 rng(53);
+    int tested = 0, sharper = 0;
+    while (tested < 300) {
+      const JointVector q = test::randomConfiguration(*puma(), rng);
+      if (!c.isValid(q) || c.clearance(q) > 0.02) continue;
+      ++tested;
+      const JointVector dq = stepOfSweep(c, std::uniform_real_distribution<double>(0.01, 0.5)(rng), rng);
+      const double plain = c.safeMotionFraction(q, dq);
+      for (const double enough : {1.0, 0.25}) {
+        const double e = c.safeMotionFraction(q, dq, enough);
+        ASSERT_LE(e, enough);
+        ASSERT_GE(e, std::min(plain, enough) - 1e-12);
+        if (enough == 1.0) sharper += e > 1.05 * std::min(plain, enough);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (int i = 0; i < 40 && e > 0.0; ++i) {
+          JointVector x = q;
+          // Corners of the box half the time, inside it otherwise, then along the motion both ways.
+          for (std::size_t j = 0; j < kDof; ++j) {
+            const double side = i < 20 ? (i % 2 ? u(rng) : (u(rng) < 0.0 ? -1.0 : 1.0)) : (i - 30) / 10.0;
+            x[j] += e * std::abs(dq[j]) * (i < 20 ? side : (dq[j] < 0.0 ? -side : side));
+          }
+          ASSERT_TRUE(c.isValid(x)) << "e = " << e << " (enough " << enough << ") at sample " << i;
+        }
+      }
+    }
+    EXPECT_GT(sharper, tested / 3) << sharper;  // 143 and 144 of 300 when written
   }
 }
 

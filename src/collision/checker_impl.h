@@ -398,11 +398,12 @@ struct CollisionChecker::Impl : ArmSide {
                       double at_most = std::numeric_limits<double>::infinity()) const;
 
   // The smallest of gap / rate over the checked pairs (less a margin), 0 if any gap is not positive: the
-  // shared core of safeDisplacement and safeMotionFraction. `worldRate(i)` bounds how fast moving shape i
-  // approaches a fixed object, `selfRate(k)` how fast self pair k closes, per unit of the returned measure.
+  // shared core of safeDisplacement and safeMotionFraction. `speeds.world(i)` bounds how fast moving shape i
+  // approaches a fixed object, `speeds.self(k)` how fast self pair k closes, per unit of the returned measure;
+  // `speeds.sharperWorld(i, rate)` may lower shape i's, at a higher cost, where the plain one settles nothing.
   // `cap`: a result this large is as good as any larger one (pairs that cannot lower it are not refined).
-  template <typename WorldRate, typename SelfRate>
-  double safeBound(const Scratch& s, WorldRate&& worldRate, SelfRate&& selfRate, double cap) const;
+  template <typename Speeds>
+  double safeBound(const Scratch& s, Speeds& speeds, double cap) const;
   // Lower bound on self pair k's gap (padding included), from its cover balls and exact shapes.
   // `enough`: a gap at least this large is as good as any larger one to the caller, who gets at least
   // `enough` back then (pairs that cannot come below it, and the exact part, are skipped).

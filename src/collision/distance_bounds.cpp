@@ -70,9 +70,8 @@ double CollisionChecker::Impl::selfGap(const Scratch& s, const Eigen::Vector3d* 
   return std::max(ball_gap, b_to_a);
 }
 
-template <typename WorldRate, typename SelfRate>
-double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate, SelfRate&& selfRate,
-                                         double cap) const {
+template <typename Speeds>
+double CollisionChecker::Impl::safeBound(const Scratch& s, Speeds& speeds, double cap) const {
   // Ball centres are points of their shapes: they move no faster than the shapes, and a ball keeps holding its
   // piece about its moved centre. A gap g closing at rate r stays open for g / r.
   // Ball centres are placed per shape on first need: most shapes are cleared by their box tests alone.
@@ -101,17 +100,27 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
   for (std::size_t i = 0; i < moving.size(); ++i) {
     if (world_range[i] == world_range[i + 1]) continue;
     const MovingShape& m = moving[i];
-    const double rate = worldRate(i);
+    double rate = speeds.world(i);
     // The union box and each object's box are no farther than the object, and the balls lie within `cover`
     // of the shape's centre: cheap ways to skip a shape, an object, a ball.
     if (settled(world_union.squaredDistance(s.centre[i]), m.cover, rate)) continue;
+    // A shape near an object's box is given the sharper speed, which costs more to find. Settling is monotone
+    // in the rate: what the plain speed settled, the sharper one would.
+    bool sharp = false;
+    const auto settledNear = [&](double d2) {
+      if (settled(d2, m.cover, rate)) return true;
+      if (sharp) return false;
+      sharp = true;
+      rate = speeds.sharperWorld(i, rate);
+      return settled(d2, m.cover, rate);
+    };
     Eigen::Matrix3d rotation;
     bool turned = false;  // rotation computed
     for (std::size_t w = world_range[i]; w < world_range[i + 1]; ++w) {
       // Settled for the blocks' box, settled for each block (and `best` only falls).
-      if (w == block_start[i] && settled(block_union.squaredDistance(s.centre[i]), m.cover, rate)) break;
+      if (w == block_start[i] && settledNear(block_union.squaredDistance(s.centre[i]))) break;
       const std::size_t b = world_pairs[w].b;
-      if (settled(world_bounds[b].squaredDistance(s.centre[i]), m.cover, rate)) continue;
+      if (settledNear(world_bounds[b].squaredDistance(s.centre[i]))) continue;
       // The shape's box against the padded object's on the six face normals: a second lower bound of the gap,
       // near the true one for a long link beside the wall, where its balls stick out by centimetres.
       if (!turned) {
@@ -133,7 +142,7 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
   }
   for (std::size_t k = 0; k < self_pairs.size(); ++k) {
     const ShapePair& p = self_pairs[k];
-    const double rate = selfRate(k);
+    const double rate = speeds.self(k);
     if (settled((s.centre[p.a] - s.centre[p.b]).squaredNorm(), moving[p.a].cover + moving[p.b].padded_cover, rate))
       continue;
     const double enough = rate > 0.0 ? best * rate + kDisplacementMargin : std::numeric_limits<double>::infinity();
@@ -147,13 +156,90 @@ double CollisionChecker::Impl::safeBound(const Scratch& s, WorldRate&& worldRate
   return best;
 }
 
+namespace {
+
+// Any point moves at most D: a shape approaches the world by D, a self pair closes by 2 D.
+struct DisplacementSpeeds {
+  double world(std::size_t) const { return 1.0; }
+  double self(std::size_t) const { return 2.0; }
+  double sharperWorld(std::size_t, double rate) const { return rate; }
+};
+
+// How fast the shapes move along q + t dq, per unit of t, for |t| up to `scale` (at most 1) of it. A point turns
+// about joint j's axis at its distance from that axis; the plain speed takes the largest such distance over every
+// configuration (the shape's reach). The sharper one reads it at q (the shape's centre's distance from the axis
+// plus its bounding radius) and adds what the motion can change it by: joint j itself and the joints before it
+// move the point and the axis together, so only the later joints k can, by at most |t dq_k| times the point's
+// distance from axis k (bounded the same way, the joints taken from the tool down). Self pairs keep the plain
+// speed: sharpened, they saved no bound on seed-5's re-check for the work.
+// (A template only because the checker's Impl, which it reads, is private to the checker.)
+template <typename Impl>
+class MotionSpeeds {
+  // The wrist's joints reach little of the arm (a tenth of a metre or two): sharpening the first three is enough.
+  static constexpr std::size_t kSharpJoints = 3;
+
+ public:
+  MotionSpeeds(const Impl& impl, const Scratch& s, const JointVector& dq, double scale)
+      : impl_(impl), s_(s), dq_(dq), scale_(scale) {}
+
+  double world(std::size_t i) const { return speed(impl_.moving[i].reach); }
+  double self(std::size_t k) const { return speed(impl_.self_motion[k].reach); }
+  double sharperWorld(std::size_t i, double rate) {
+    if (scale_ <= 0.0) return rate;
+    placeAxes();
+    const MovingShape& m = impl_.moving[i];
+    double speed = 0.0;
+    double later = 0.0;  // how far the later joints can move the shape's points, relative to joint j's link
+    for (std::size_t j = kDof; j-- > 0;) {
+      if (!(m.joints & (1u << j))) continue;
+      double reach = m.reach[j];
+      if (j < kSharpJoints) {
+        const Eigen::Vector3d off = s_.centre[i] - axis_point_[j];
+        reach = std::min(reach, (off - off.dot(axis_[j]) * axis_[j]).norm() + m.radius + later);
+      }
+      const double step = std::abs(dq_[j]) * reach;
+      speed += step;
+      later += scale_ * step;
+    }
+    return std::min(rate, speed);
+  }
+
+ private:
+  double speed(const std::array<double, kDof>& reach) const {
+    double r = 0.0;
+    for (std::size_t j = 0; j < kDof; ++j) r += std::abs(dq_[j]) * reach[j];
+    return r;
+  }
+
+  void placeAxes() {
+    if (axes_placed_) return;
+    axes_placed_ = true;
+    const RobotModel& robot = *impl_.robot;
+    for (std::size_t j = 0; j < kSharpJoints; ++j) {
+      const auto link = static_cast<std::size_t>(robot.joints()[j].link);
+      if (link >= impl_.frame_count) continue;  // moves no shape
+      const Pose& frame = s_.frames[link];
+      axis_point_[j] = frame.translation();
+      axis_[j] = frame.linear() * robot.links()[link].axis;
+    }
+  }
+
+  const Impl& impl_;
+  const Scratch& s_;
+  const JointVector& dq_;
+  double scale_;
+  bool axes_placed_ = false;
+  std::array<Eigen::Vector3d, kSharpJoints> axis_point_, axis_;
+};
+
+}  // namespace
+
 double CollisionChecker::safeDisplacement(const JointVector& q) const {
   if (!impl_->static_collisions.empty() || !finite(q)) return 0.0;
   Scratch s;
   impl_->prepare(q, s);
-  // Any point moves at most D: a shape approaches the world by D, a self pair closes by 2 D.
-  return impl_->safeBound(
-      s, [](std::size_t) { return 1.0; }, [](std::size_t) { return 2.0; }, std::numeric_limits<double>::infinity());
+  DisplacementSpeeds speeds;
+  return impl_->safeBound(s, speeds, std::numeric_limits<double>::infinity());
 }
 
 double CollisionChecker::safeMotionFraction(const JointVector& q, const JointVector& dq, double enough) const {
@@ -161,14 +247,9 @@ double CollisionChecker::safeMotionFraction(const JointVector& q, const JointVec
   if (!m.static_collisions.empty() || !finite(q) || !finite(dq) || !(enough > 0.0)) return 0.0;
   Scratch s;
   m.prepare(q, s);
-  const auto rate = [&](const std::array<double, kDof>& reach) {
-    double r = 0.0;
-    for (std::size_t j = 0; j < kDof; ++j) r += std::abs(dq[j]) * reach[j];
-    return r;
-  };
-  return m.safeBound(
-      s, [&](std::size_t i) { return rate(m.moving[i].reach); },
-      [&](std::size_t k) { return rate(m.self_motion[k].reach); }, enough);
+  // The sharper speeds hold for the fractions up to `enough`; uncapped, only the plain ones.
+  MotionSpeeds<Impl> speeds(m, s, dq, enough <= 1.0 ? enough : 0.0);
+  return m.safeBound(s, speeds, enough);
 }
 
 }  // namespace puma_blocks

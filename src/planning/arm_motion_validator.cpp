@@ -144,8 +144,9 @@ unsigned int ArmMotionValidator::firstInvalid(const ob::State* s1, const ob::Sta
       const double t = static_cast<double>(i) / n;
       for (std::size_t j = 0; j < kDof; ++j) q[j] = a[j] + t * (b[j] - a[j]);
       displacement_queries_.fetch_add(1, std::memory_order_relaxed);
-      // States i+1 .. i+k lie within a fraction k / n <= f of the motion from state i: provably free.
-      const double f = checker_->safeMotionFraction(q, motion);
+      // States i+1 .. i+k lie within a fraction k / n <= f of the motion from state i: provably free. No more
+      // than the rest of the motion is asked for (the bound is sharper for shorter motions).
+      const double f = checker_->safeMotionFraction(q, motion, static_cast<double>(n - i) / n);
       const double k = std::floor(std::min(f * n, static_cast<double>(n)));
       if (k >= 1.0) {
         // The last state is checked exactly when asked for: it may lie outside the joint bounds.
