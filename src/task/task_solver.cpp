@@ -359,7 +359,8 @@ bool TaskRun::clearFirst(JointVector& q) {
 TaskResult TaskRun::run() {
   const Clock::time_point t0 = Clock::now();
   if (!scenario_.goal) throw InputError(scenario_.file, "goal", "is missing: solve needs a goal tower");
-  JointVector q = startConfiguration();
+  const JointVector start = startConfiguration();
+  JointVector q = start;
   if ((options_.threads == 0 ? defaultThreads() : options_.threads) > 1)
     background_timing_ = std::make_unique<BackgroundTiming>(options_.limits, options_.timing);
 
@@ -404,7 +405,7 @@ TaskResult TaskRun::run() {
     if (!motions_.empty() && !motions_.back().segments.empty()) from_retreat = {motions_.back().segments.back()};
     for (double margin : {options_.margin, 0.5 * options_.margin, 0.0}) {
       context_.margin = margin;
-      home = planTransfer(context_, world_, q, startConfiguration(), MotionKind::Home, -1, home_ok, zone, from_retreat);
+      home = planTransfer(context_, world_, q, start, MotionKind::Home, -1, home_ok, zone, from_retreat);
       result_.timing.planning_s += home.record.planning_time_s;
       result_.home_margin = margin;
       if (home_ok || options_.strict_margin || options_.margin == 0.0) break;
