@@ -132,6 +132,11 @@ TEST(CollisionAllocation, IsValidAllocatesNothing) {
                 for (const JointVector& q : qs) sink = c->safeDisplacement(q) > 0.0 || c->safeMotionFraction(q, dq) > 0.0;
               }),
               0);
+    // Capped, with the speeds read where the arm is.
+    EXPECT_EQ(allocationsDuring([&] {
+                for (const JointVector& q : qs) sink = c->safeMotionFraction(q, dq, 1.0) + c->safeMotionFraction(q, dq, 0.1) > 0.0;
+              }),
+              0);
   }
 }
 
