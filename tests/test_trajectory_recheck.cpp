@@ -14,12 +14,14 @@
 #include "puma_blocks/trajectory/kinematic_limits.h"
 #include "puma_blocks/trajectory/path_segment.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
+#include "recheck_test_support.h"
 #include "test_collision_support.h"
 
 namespace puma_blocks {
 namespace {
 
 using test::degrees;
+using test::firstCollisionByBruteForce;
 using test::puma;
 
 Trajectory timedLine(const JointVector& a, const JointVector& b) {
@@ -30,23 +32,6 @@ RecheckOptions options() {
   RecheckOptions o;
   o.acceleration = loadKinematicLimits(defaultLimitsPath()).accelerationLimits();
   return o;
-}
-
-// The continuous trajectory evaluated so finely that no point moves more than about 0.5 mm between states (5x
-// finer than the re-check's fallback): between the trajectory's own samples, time steps chosen from the chord's
-// sweep bound. Returns the first colliding time, or a negative number.
-double firstCollisionByBruteForce(const CollisionChecker& c, const Trajectory& t) {
-  for (std::size_t i = 1; i < t.points.size(); ++i) {
-    const TrajectoryPoint &p = t.points[i - 1], &q = t.points[i];
-    double sweep = 0.0;
-    for (std::size_t j = 0; j < kDof; ++j) sweep += std::abs(q.q[j] - p.q[j]) * c.jointReach()[j];
-    const int n = std::max(1, static_cast<int>(std::ceil(sweep / 0.0005)));
-    for (int k = 1; k <= n; ++k) {
-      const double time = p.t + (q.t - p.t) * k / n;
-      if (!c.isValid(t.at(time).q)) return time;
-    }
-  }
-  return -1.0;
 }
 
 // The ends of a random motion: a random configuration and one a normal step (1.2 rad a joint) from it, within

@@ -5,8 +5,10 @@
 
 namespace puma_blocks {
 
-BackgroundTiming::BackgroundTiming(const KinematicLimits& limits, const TimingOptions& options)
+BackgroundTiming::BackgroundTiming(const KinematicLimits& limits, const TimingOptions& options,
+                                   std::optional<RecheckOptions> recheck)
     : limits_(limits), options_(options), timings_(std::make_unique<SpanTimings>()) {
+  if (recheck) recheck_.emplace(*recheck, options.dt);
   // On a worker of the process's pool. Where none is free, nothing is timed ahead: the task times it all itself,
   // to the same answer.
   try {
@@ -17,11 +19,12 @@ BackgroundTiming::BackgroundTiming(const KinematicLimits& limits, const TimingOp
 
 BackgroundTiming::~BackgroundTiming() { finish(); }
 
-void BackgroundTiming::add(const std::vector<PathSegment>& segments) {
+void BackgroundTiming::add(const std::vector<PathSegment>& segments, std::shared_ptr<const CollisionChecker> checker) {
   if (!ticket_) return;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     incoming_.insert(incoming_.end(), segments.begin(), segments.end());
+    incoming_motions_.emplace_back(segments.size(), std::move(checker));
   }
   wake_.notify_one();
 }
@@ -38,6 +41,11 @@ std::unique_ptr<SpanTimings> BackgroundTiming::finish() {
   return std::move(timings_);
 }
 
+std::vector<std::optional<RecheckResult>> BackgroundTiming::checks() const {
+  if (!recheck_) return {};
+  return recheck_->results();
+}
+
 void BackgroundTiming::work() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
@@ -45,12 +53,17 @@ void BackgroundTiming::work() {
     if (incoming_.empty()) return;  // stopped, and everything added is timed
     for (PathSegment& s : incoming_) segments_.push_back(std::move(s));
     incoming_.clear();
+    std::vector<std::pair<std::size_t, std::shared_ptr<const CollisionChecker>>> motions;
+    motions.swap(incoming_motions_);
     lock.unlock();
     try {
+      if (recheck_)
+        for (auto& [count, checker] : motions) recheck_->add(count, std::move(checker));
       from_ = timings_->prepare(segments_, from_, limits_, options_);
+      if (recheck_) recheck_->check(*timings_, from_);
     } catch (...) {
       // Segments that do not time (they do not meet, say) are the caller's to report: its own timing meets
-      // them and throws. The runs timed before them stay good.
+      // them and throws. The runs timed before them stay good; the motions not re-checked are the caller's.
       lock.lock();
       return;
     }

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "puma_blocks/common/cancellation.h"
 #include "puma_blocks/common/input_error.h"
@@ -19,6 +20,7 @@
 #include "puma_blocks/task/blocks_problem.h"
 #include "puma_blocks/task/strategy.h"
 #include "puma_blocks/task/pick_place.h"
+#include "puma_blocks/task/run_recheck.h"
 #include "puma_blocks/task/stacks.h"
 #include "puma_blocks/task/table_spots.h"
 #include "puma_blocks/task/trajectory_recheck.h"
@@ -81,17 +83,6 @@ struct CheckFailure {
   JointVector q{};
 };
 
-// The sample instants at or just outside [t0, t1]: a motion's interval need not start or end on a sample.
-std::pair<double, double> sampleCover(const Trajectory& trajectory, double t0, double t1) {
-  const auto& p = trajectory.points;
-  const auto byTime = [](const TrajectoryPoint& a, double t) { return a.t < t; };
-  auto first = std::lower_bound(p.begin(), p.end(), t0 - 1e-9, byTime);
-  if (first != p.begin() && (first == p.end() || first->t > t0 + 1e-9)) --first;
-  auto last = std::lower_bound(p.begin(), p.end(), t1 - 1e-9, byTime);
-  if (last == p.end()) --last;
-  return {first->t, last->t};
-}
-
 class TaskRun {
  public:
   TaskRun(std::shared_ptr<const RobotModel> robot, const Scenario& scenario, const SelfCollisionMatrix& matrix,
@@ -125,6 +116,11 @@ class TaskRun {
   void timeAndCheck();
   void assignTimes(const Trajectory& trajectory, const std::vector<std::pair<int, int>>& ranges);
   std::vector<CheckFailure> checkTrajectory(const Trajectory& trajectory, std::vector<bool>& valid);
+  RecheckOptions recheckOptions() const;
+  // The runs of `segments` (all the motions') timed and each motion re-checked on its run, here: what the
+  // background timing does while the task plans, where it could not.
+  std::pair<std::unique_ptr<SpanTimings>, std::vector<std::optional<RecheckResult>>> timeAndCheckRuns(
+      const std::vector<PathSegment>& segments) const;
   void reportCheckFailure(std::size_t motion, double t, const JointVector& q);
   void measureMotions();
   void measureDurations();
@@ -229,7 +225,7 @@ void TaskRun::record(int move_index, std::vector<PlannedMotion> motions) {
     result_.polish.saved_s += m.record.polish_saved_s;
     result_.polish.time_s += m.record.polish_time_s;
     result_.polish.timings += m.record.polish_timings;
-    if (background_timing_) background_timing_->add(m.segments);
+    if (background_timing_) background_timing_->add(m.segments, m.checker);
     motions_.push_back(std::move(m));
     motion_move_.push_back(move_index);
   }
@@ -362,7 +358,7 @@ TaskResult TaskRun::run() {
   const JointVector start = startConfiguration();
   JointVector q = start;
   if ((options_.threads == 0 ? defaultThreads() : options_.threads) > 1)
-    background_timing_ = std::make_unique<BackgroundTiming>(options_.limits, options_.timing);
+    background_timing_ = std::make_unique<BackgroundTiming>(options_.limits, options_.timing, recheckOptions());
 
   const Clock::time_point ts = Clock::now();
   task_ = abstractTask(scenario_, world_);
@@ -457,14 +453,37 @@ void TaskRun::timeAndCheck() {
   std::vector<bool> motion_valid(motions_.size(), false);
   // Each round's trajectory is checked where it is, not copied into the result first (half a megabyte a round on
   // seed-5); the last round's is moved there.
-  const std::unique_ptr<SpanTimings> prepared = background_timing_ ? background_timing_->finish() : nullptr;
+  // Most motions were re-checked on their runs as those were timed, in the background while the task planned.
+  std::unique_ptr<SpanTimings> prepared;
+  std::vector<std::optional<RecheckResult>> ahead;
+  if (background_timing_) {
+    prepared = background_timing_->finish();
+    ahead = background_timing_->checks();
+  }
   background_timing_.reset();
+  if (!prepared) {
+    const Clock::time_point t1 = Clock::now();
+    std::tie(prepared, ahead) = timeAndCheckRuns(segments);
+    check_s += secondsSince(t1);
+  }
+  for (const std::optional<RecheckResult>& r : ahead) {
+    if (!r) continue;
+    result_.checked_states += r->exact_checks;
+    result_.recheck_bounds += r->bounds;
+  }
+  bool first_round = true;
   BlendRepair repaired = timeWithBlendRepair(
       segments, options_.limits, options_.timing, [&](const Trajectory& t, const std::vector<int>& changed) {
         assignTimes(t, ranges);
         const Clock::time_point t1 = Clock::now();
-        for (std::size_t i = 0; i < motions_.size(); ++i)
-          if (motion_valid[i] && spanChanged(t, ranges[i], changed)) motion_valid[i] = false;
+        if (first_round) {
+          // The first timing takes every run from `prepared`: the paths checked ahead, shifted in time.
+          first_round = false;
+          for (std::size_t i = 0; i < motions_.size() && i < ahead.size(); ++i) motion_valid[i] = ahead[i] && ahead[i]->valid;
+        } else {
+          for (std::size_t i = 0; i < motions_.size(); ++i)
+            if (motion_valid[i] && spanChanged(t, ranges[i], changed)) motion_valid[i] = false;
+        }
         failures = checkTrajectory(t, motion_valid);
         check_s += secondsSince(t1);
         std::vector<double> times;
@@ -521,13 +540,31 @@ void TaskRun::reportCheckFailure(std::size_t motion, double t, const JointVector
 
 // The first collision of every motion that has one (in order), empty when the trajectory is free. Motions marked
 // valid are skipped; those found free are marked.
+RecheckOptions TaskRun::recheckOptions() const {
+  RecheckOptions recheck;
+  recheck.check_step = options_.check_step;
+  recheck.acceleration = options_.limits.accelerationLimits();
+  return recheck;
+}
+
+std::pair<std::unique_ptr<SpanTimings>, std::vector<std::optional<RecheckResult>>> TaskRun::timeAndCheckRuns(
+    const std::vector<PathSegment>& segments) const {
+  auto timings = std::make_unique<SpanTimings>();
+  RunRecheck runs(recheckOptions(), options_.timing.dt);
+  for (const PlannedMotion& m : motions_) runs.add(m.segments.size(), m.checker);
+  try {
+    runs.check(*timings, timings->prepare(segments, 0, options_.limits, options_.timing));
+  } catch (const InputError&) {
+    // Segments that do not time are reported by the timing that follows; what was checked stays good.
+  }
+  return {std::move(timings), runs.results()};
+}
+
 std::vector<CheckFailure> TaskRun::checkTrajectory(const Trajectory& trajectory, std::vector<bool>& valid) {
   // Every motion re-checked on its own scene, along the timed trajectory: continuously where distance bounds
   // vouch for it, state by state finer than the planner checked where they cannot. The motions are independent
   // (each checker is immutable), so they are checked side by side and gathered in order.
-  RecheckOptions recheck;
-  recheck.check_step = options_.check_step;
-  recheck.acceleration = options_.limits.accelerationLimits();
+  const RecheckOptions recheck = recheckOptions();
   std::vector<std::size_t> pending;
   for (std::size_t index = 0; index < motions_.size(); ++index)
     if (!valid[index]) pending.push_back(index);

@@ -45,6 +45,16 @@ std::pair<std::vector<TrajectoryPoint>::const_iterator, std::vector<TrajectoryPo
 
 }  // namespace
 
+std::pair<double, double> sampleCover(const Trajectory& trajectory, double t0, double t1) {
+  const auto& p = trajectory.points;
+  const auto byTime = [](const TrajectoryPoint& a, double t) { return a.t < t; };
+  auto first = std::lower_bound(p.begin(), p.end(), t0 - 1e-9, byTime);
+  if (first != p.begin() && (first == p.end() || first->t > t0 + 1e-9)) --first;
+  auto last = std::lower_bound(p.begin(), p.end(), t1 - 1e-9, byTime);
+  if (last == p.end()) --last;
+  return {first->t, last->t};
+}
+
 double sampledClearance(const CollisionChecker& checker, const Trajectory& trajectory, double t0, double t1,
                         int samples, double at_most) {
   const auto [first, end] = samplesWithin(trajectory, t0, t1);

@@ -258,6 +258,35 @@ std::size_t SpanTimings::prepare(const std::vector<PathSegment>& segments, std::
   return from;
 }
 
+std::optional<std::size_t> SpanTimings::keptRun(std::size_t first, std::size_t last) const {
+  // Runs are kept by their first segment; the one holding `first` starts there or before it.
+  for (std::size_t f = std::min(first + 1, runs_.size()); f-- > 0;) {
+    const Run& run = runs_[f];
+    if (!run.kept) continue;
+    if (f + run.lines.size() <= first) return std::nullopt;  // the run before `first` ends before it
+    if (f + run.lines.size() > last) return f;
+    return std::nullopt;  // it holds `first` but ends before `last`
+  }
+  return std::nullopt;
+}
+
+Trajectory SpanTimings::runTrajectory(std::size_t first, double dt) const {
+  if (first >= runs_.size() || !runs_[first].kept)
+    throw InputError(kSource, "runTrajectory", "no run is kept at segment " + std::to_string(first));
+  const Run& run = runs_[first];
+  auto path = std::make_shared<TimedPath>();
+  for (const TimedPath::Piece& piece : run.pieces) path->append(piece.curve, piece.profile);
+  Trajectory::Span span;
+  span.t0 = 0.0;
+  span.t1 = path->duration();
+  span.first_segment = 0;
+  span.last_segment = static_cast<int>(run.lines.size()) - 1;
+  Trajectory out = sampleTrajectory(path, {span}, dt);
+  out.segment_times = run.times;
+  out.blends = run.blends;
+  return out;
+}
+
 Trajectory timeParameterize(const std::vector<PathSegment>& segments, const KinematicLimits& limits,
                             const TimingOptions& options) {
   SpanTimings fresh;

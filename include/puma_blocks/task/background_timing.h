@@ -6,9 +6,12 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <utility>
 #include <vector>
 
+#include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/common/worker_pool.h"
+#include "puma_blocks/task/run_recheck.h"
 #include "puma_blocks/trajectory/kinematic_limits.h"
 #include "puma_blocks/trajectory/path_segment.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
@@ -16,23 +19,29 @@
 namespace puma_blocks {
 
 /// \brief Times the runs of a task's segments (SpanTimings::prepare) on a pool worker as the task hands
-/// them over, motion by motion, so that the timing after planning finds most runs done and only assembles them.
+/// them over, motion by motion, so that the timing after planning finds most runs done and only assembles them;
+/// with `recheck`, re-checks there too each motion whose run is timed (RunRecheck).
 /// What it times is what timeParameterize() would make of the same segments, to the bit: the trajectory does not
 /// depend on whether, or how far, it got (nor on whether a worker was free: where none is, nothing is timed
 /// ahead and finish() gives nullptr). Not copyable; the destructor stops it and waits for the worker.
 class BackgroundTiming {
  public:
-  BackgroundTiming(const KinematicLimits& limits, const TimingOptions& options);
+  /// `recheck`: re-check each motion on its run (sampled every options.dt), for checks() to hand over.
+  BackgroundTiming(const KinematicLimits& limits, const TimingOptions& options,
+                   std::optional<RecheckOptions> recheck = std::nullopt);
   ~BackgroundTiming();
   BackgroundTiming(const BackgroundTiming&) = delete;
   BackgroundTiming& operator=(const BackgroundTiming&) = delete;
 
-  /// Appends the segments of the next motion (in the order the task will time them).
-  void add(const std::vector<PathSegment>& segments);
-  /// Lets the thread time what was added (the caller would have to wait for that timing anyway), stops it and
-  /// hands over what it timed, for timeParameterize() of the segments in the order they were added. Empty
+  /// Appends the segments of the next motion (in the order the task will time them) and, to re-check it on, its
+  /// scene (null: not re-checked).
+  void add(const std::vector<PathSegment>& segments, std::shared_ptr<const CollisionChecker> checker = nullptr);
+  /// Lets the thread time (and re-check) what was added (the caller would have to wait for that anyway), stops it
+  /// and hands over what it timed, for timeParameterize() of the segments in the order they were added. Empty
   /// (nullptr) after the first call, or when no worker ran it.
   std::unique_ptr<SpanTimings> finish();
+  /// After finish() gave its timings: the re-checks, per motion in the order added (RunRecheck::results).
+  std::vector<std::optional<RecheckResult>> checks() const;
 
  private:
   void work();
@@ -42,10 +51,13 @@ class BackgroundTiming {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::vector<PathSegment> incoming_;  // added, not yet taken by the thread (guarded by mutex_)
+  // The motions added and not yet taken: their segment counts and scenes (guarded by mutex_).
+  std::vector<std::pair<std::size_t, std::shared_ptr<const CollisionChecker>>> incoming_motions_;
   bool stop_ = false;                  // guarded by mutex_
   std::vector<PathSegment> segments_;  // the thread's own
   std::size_t from_ = 0;               // the first segment of the first run not yet timed
   std::unique_ptr<SpanTimings> timings_;
+  std::optional<RunRecheck> recheck_;  // the thread's own
   std::optional<WorkerPool::Ticket> ticket_;  // the pool's worker running work(); none when no worker was free
 };
 

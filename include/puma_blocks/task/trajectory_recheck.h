@@ -3,6 +3,7 @@
 // can vouch for it; state by state at a fine resolution where it cannot.
 
 #include <cstdint>
+#include <utility>
 
 #include "puma_blocks/collision/collision_checker.h"
 #include "puma_blocks/common/types.h"
@@ -38,6 +39,10 @@ struct RecheckResult {
 /// previous interval's end, or a validated start). Allocation-free.
 RecheckResult recheckTrajectory(const CollisionChecker& checker, const Trajectory& trajectory, double t0, double t1,
                                 const RecheckOptions& options);
+
+/// \brief The sample instants at or just outside [t0, t1] (a motion's interval need not start or end on a sample),
+/// for recheckTrajectory() over that interval. The trajectory must have samples.
+std::pair<double, double> sampleCover(const Trajectory& trajectory, double t0, double t1);
 
 /// \brief The smallest clearance (CollisionChecker::clearance) over `samples` of the trajectory's samples in
 /// [t0, t1], evenly spread, or `at_most` if that is smaller (a running minimum: pairs farther are not measured).

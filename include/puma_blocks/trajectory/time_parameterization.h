@@ -2,6 +2,7 @@
 // Time parameterisation of a task's joint path under per-joint velocity and acceleration limits.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "puma_blocks/trajectory/function_curve.h"
@@ -84,6 +85,13 @@ class SpanTimings {
   /// \throws InputError as timeParameterize() does, for the segments it times.
   std::size_t prepare(const std::vector<PathSegment>& segments, std::size_t from, const KinematicLimits& limits,
                       const TimingOptions& options);
+
+  /// The first segment of the run kept here that holds segments `first` .. `last`, if one does.
+  std::optional<std::size_t> keptRun(std::size_t first, std::size_t last) const;
+  /// The run kept here that starts at segment `first`, alone from t = 0, sampled every `dt` as timeParameterize()
+  /// samples (one span): its segment_times are its own segments', from 0. What a later timeParameterize() that
+  /// takes the run from here makes of it is the same path, shifted in time. 	hrows InputError if none is kept.
+  Trajectory runTrajectory(std::size_t first, double dt) const;
 
  private:
   struct Run;

@@ -1,0 +1,54 @@
+#pragma once
+// A task's motions re-checked run by run as the timing finishes their runs (SpanTimings::prepare), each run sampled
+// on its own: the task can so re-check its motions while it plans the next ones (BackgroundTiming), and the final
+// re-check passes over a motion checked here unless the blend repair changes its run.
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "puma_blocks/collision/collision_checker.h"
+#include "puma_blocks/task/trajectory_recheck.h"
+#include "puma_blocks/trajectory/time_parameterization.h"
+
+namespace puma_blocks {
+
+/// \brief Re-checks (recheckTrajectory) each motion that lies in one blended run, on that run alone from t = 0.
+///
+/// A run taken later by timeParameterize() is the same path shifted in time, so a check of it here checks the
+/// motion in the whole trajectory; its samples differ (the whole trajectory's fall at multiples of dt from its
+/// start), and the check is of the continuous path between them either way. A motion whose segments are not all
+/// in one kept run (a stop inside it, a function segment) is left to the caller. What it finds depends only on the
+/// motions added and the runs timed, never on when check() is called. Not thread safe.
+class RunRecheck {
+ public:
+  /// `dt`: the sample period the task's timing uses.
+  RunRecheck(const RecheckOptions& options, double dt);
+
+  /// The next motion: its number of segments (they follow the previous motion's) and the scene it is checked on.
+  void add(std::size_t segments, std::shared_ptr<const CollisionChecker> checker);
+  /// Checks each motion added and not yet considered whose segments all lie before `timed_until` (as
+  /// SpanTimings::prepare returned it), in the runs `timings` keeps.
+  void check(const SpanTimings& timings, std::size_t timed_until);
+  /// Per motion, in the order added: what its check found, or nothing (not in one run, or not reached yet).
+  const std::vector<std::optional<RecheckResult>>& results() const { return results_; }
+
+ private:
+  struct Motion {
+    std::size_t first = 0, end = 0;  // its segments [first, end)
+    std::shared_ptr<const CollisionChecker> checker;
+  };
+
+  RecheckOptions options_;
+  double dt_;
+  std::vector<Motion> motions_;
+  std::vector<std::optional<RecheckResult>> results_;
+  std::size_t segments_ = 0;  // segments added
+  std::size_t next_ = 0;      // the first motion not yet considered
+  // The run last sampled: consecutive motions share it.
+  std::optional<std::size_t> run_first_;
+  Trajectory run_;
+};
+
+}  // namespace puma_blocks

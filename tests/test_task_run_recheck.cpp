@@ -1,0 +1,164 @@
+// Motions re-checked on their runs as the timing finishes them (RunRecheck, and BackgroundTiming with a re-check):
+// each motion in one blended run is judged as a state-by-state check of the whole timed trajectory judges it,
+// a motion not in one run is left to the caller, and the results do not depend on when or where they were made.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "puma_blocks/task/background_timing.h"
+#include "puma_blocks/task/run_recheck.h"
+#include "puma_blocks/trajectory/time_parameterization.h"
+#include "recheck_test_support.h"
+#include "test_collision_support.h"
+#include "trajectory_test_support.h"
+
+namespace puma_blocks {
+namespace {
+
+using test::firstCollisionByBruteForce;
+using test::pumaLimits;
+
+// Above the taller stack and above the destination (the seed scene's across-wall query): the straight joint
+// motion between them passes through the wall.
+const JointVector kAboveStack{1.4885796944900416, 1.0258568953567977, -2.992576076461869, 0.0, -1.1748734724847218,
+                              -1.6530129590997518};
+const JointVector kAboveTower{2.1804650203628055, 0.7233810002841337, -2.957338379593006, 0.0, -0.9076352742809211,
+                              -0.9611276332269874};
+
+// Four motions as a task hands them over: a free one (its corner into the next rounded within 0.1 rad) whose run goes
+// on into the second, which crosses the wall and ends at a rest; a function segment (in no run); a free one back, ending at a rest.
+std::vector<std::vector<PathSegment>> fourMotions() {
+  JointVector away = kAboveStack;  // joint 1 turned away from the wall
+  away[0] -= 0.5;
+  away[5] += 0.4;
+  std::vector<PathSegment> free_start = polylineSegments({away, kAboveStack});
+  free_start.back().rest_at_end = false;
+  std::vector<PathSegment> through_wall = polylineSegments({kAboveStack, kAboveTower});
+  through_wall.back().rest_at_end = true;
+  const std::vector<PathSegment> function = {functionSegment([](double s) {
+    JointVector q = kAboveTower;
+    q[5] += 0.2 * s;
+    return q;
+  })};
+  JointVector wrist = kAboveTower;
+  wrist[5] += 0.2;
+  JointVector back = wrist;
+  back[3] = 0.3;
+  back[5] = -0.6;
+  std::vector<PathSegment> free_end = polylineSegments({wrist, back});
+  free_end.back().rest_at_end = true;
+  return {free_start, through_wall, function, free_end};
+}
+
+TimingOptions blended() {
+  TimingOptions options;
+  options.blend = true;
+  options.max_deviation = 0.1;
+  return options;
+}
+
+RecheckOptions recheckOptions() {
+  RecheckOptions o;
+  o.acceleration = pumaLimits().accelerationLimits();
+  return o;
+}
+
+void expectSameResult(const std::optional<RecheckResult>& got, const std::optional<RecheckResult>& want) {
+  ASSERT_EQ(got.has_value(), want.has_value());
+  if (!got) return;
+  EXPECT_EQ(got->valid, want->valid);
+  EXPECT_EQ(got->t, want->t);
+  EXPECT_EQ(got->q, want->q);
+  EXPECT_EQ(got->exact_checks, want->exact_checks);
+  EXPECT_EQ(got->bounds, want->bounds);
+}
+
+TEST(RunRecheck, JudgesEachMotionInOneRunAsTheWholeTrajectoryStateByState) {
+  const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
+  ASSERT_TRUE(checker->isValid(kAboveStack));
+  ASSERT_TRUE(checker->isValid(kAboveTower));
+  const KinematicLimits limits = pumaLimits();
+  std::vector<PathSegment> all;
+  RunRecheck runs(recheckOptions(), blended().dt);
+  std::vector<std::pair<std::size_t, std::size_t>> ranges;  // each motion's segments
+  for (const std::vector<PathSegment>& motion : fourMotions()) {
+    ranges.emplace_back(all.size(), all.size() + motion.size() - 1);
+    all.insert(all.end(), motion.begin(), motion.end());
+    runs.add(motion.size(), checker);
+  }
+  SpanTimings timings;
+  runs.check(timings, timings.prepare(all, 0, limits, blended()));
+  const std::vector<std::optional<RecheckResult>>& got = runs.results();
+  ASSERT_EQ(got.size(), 4u);
+  EXPECT_FALSE(got[2].has_value()) << "a function segment is in no run";
+
+  const Trajectory whole = timeParameterize(all, limits, blended());
+  std::vector<bool> brute_free;
+  for (const auto& [first, last] : ranges)
+    brute_free.push_back(firstCollisionByBruteForce(*checker, whole, whole.segment_times[first].t0,
+                                                    whole.segment_times[last].t1) < 0.0);
+  // Not vacuous: the second motion hits the wall, the others are free.
+  ASSERT_TRUE(brute_free[0]);
+  ASSERT_FALSE(brute_free[1]);
+  ASSERT_TRUE(brute_free[3]);
+  for (std::size_t i : {0u, 1u, 3u}) {
+    ASSERT_TRUE(got[i].has_value()) << "motion " << i;
+    EXPECT_EQ(got[i]->valid, brute_free[i]) << "motion " << i;
+  }
+  // The colliding state lies on the run, in the second motion's time (from the run's start: the first motion's).
+  EXPECT_FALSE(checker->isValid(got[1]->q));
+  EXPECT_GT(got[1]->t, whole.segment_times[ranges[1].first].t0);
+  EXPECT_LT(got[1]->t, whole.segment_times[ranges[1].second].t1);
+}
+
+TEST(RunRecheck, FindsTheSameMotionByMotionAsAtTheEnd) {
+  const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.005, false));
+  const KinematicLimits limits = pumaLimits();
+  std::vector<PathSegment> all;
+  RunRecheck at_end(recheckOptions(), blended().dt), as_they_come(recheckOptions(), blended().dt);
+  SpanTimings timings_end, timings_coming;
+  std::size_t from = 0;
+  for (const std::vector<PathSegment>& motion : fourMotions()) {
+    all.insert(all.end(), motion.begin(), motion.end());
+    at_end.add(motion.size(), checker);
+    as_they_come.add(motion.size(), checker);
+    from = timings_coming.prepare(all, from, limits, blended());
+    as_they_come.check(timings_coming, from);
+  }
+  at_end.check(timings_end, timings_end.prepare(all, 0, limits, blended()));
+  ASSERT_EQ(at_end.results().size(), as_they_come.results().size());
+  for (std::size_t i = 0; i < at_end.results().size(); ++i) {
+    SCOPED_TRACE(i);
+    expectSameResult(as_they_come.results()[i], at_end.results()[i]);
+  }
+}
+
+TEST(Concurrency, BackgroundTimingRechecksEachMotionAsRunRecheckDoes) {
+  const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.005, true));
+  const KinematicLimits limits = pumaLimits();
+  std::vector<PathSegment> all;
+  RunRecheck here(recheckOptions(), blended().dt);
+  for (const std::vector<PathSegment>& motion : fourMotions()) {
+    all.insert(all.end(), motion.begin(), motion.end());
+    here.add(motion.size(), checker);
+  }
+  SpanTimings timings;
+  here.check(timings, timings.prepare(all, 0, limits, blended()));
+  for (int repeat = 0; repeat < 10; ++repeat) {
+    BackgroundTiming background(limits, blended(), recheckOptions());
+    for (const std::vector<PathSegment>& motion : fourMotions()) background.add(motion, checker);
+    ASSERT_NE(background.finish(), nullptr);
+    const std::vector<std::optional<RecheckResult>> checks = background.checks();
+    ASSERT_EQ(checks.size(), here.results().size());
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+      SCOPED_TRACE(i);
+      expectSameResult(checks[i], here.results()[i]);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace puma_blocks
