@@ -117,6 +117,11 @@ class TaskRun {
   void assignTimes(const Trajectory& trajectory, const std::vector<std::pair<int, int>>& ranges);
   std::vector<CheckFailure> checkTrajectory(const Trajectory& trajectory, std::vector<bool>& valid);
   RecheckOptions recheckOptions() const;
+  // The collisions the re-checks ahead found, at their times on `trajectory`, whose first timing took every run
+  // from `runs`.
+  std::vector<CheckFailure> aheadFailures(const Trajectory& trajectory, const SpanTimings& runs,
+                                          const std::vector<std::pair<int, int>>& ranges,
+                                          const std::vector<std::optional<RecheckResult>>& ahead) const;
   // The runs of `segments` (all the motions') timed and each motion re-checked on its run, here: what the
   // background timing does while the task plans, where it could not.
   std::pair<std::unique_ptr<SpanTimings>, std::vector<std::optional<RecheckResult>>> timeAndCheckRuns(
@@ -476,15 +481,24 @@ void TaskRun::timeAndCheck() {
       segments, options_.limits, options_.timing, [&](const Trajectory& t, const std::vector<int>& changed) {
         assignTimes(t, ranges);
         const Clock::time_point t1 = Clock::now();
+        std::vector<CheckFailure> known;  // collisions found ahead, on this trajectory
         if (first_round) {
-          // The first timing takes every run from `prepared`: the paths checked ahead, shifted in time.
           first_round = false;
+          known = aheadFailures(t, *prepared, ranges, ahead);
           for (std::size_t i = 0; i < motions_.size() && i < ahead.size(); ++i) motion_valid[i] = ahead[i] && ahead[i]->valid;
         } else {
           for (std::size_t i = 0; i < motions_.size(); ++i)
             if (motion_valid[i] && spanChanged(t, ranges[i], changed)) motion_valid[i] = false;
         }
-        failures = checkTrajectory(t, motion_valid);
+        // The motions found colliding ahead are not checked again: their collisions are known.
+        std::vector<bool> skip = motion_valid;
+        for (const CheckFailure& f : known) skip[f.motion] = true;
+        failures = checkTrajectory(t, skip);
+        for (std::size_t i = 0; i < motions_.size(); ++i) motion_valid[i] = skip[i];
+        for (const CheckFailure& f : known) motion_valid[f.motion] = false;
+        failures.insert(failures.end(), known.begin(), known.end());
+        std::stable_sort(failures.begin(), failures.end(),
+                         [](const CheckFailure& x, const CheckFailure& y) { return x.motion < y.motion; });
         check_s += secondsSince(t1);
         std::vector<double> times;
         for (const CheckFailure& f : failures) times.push_back(f.t);
@@ -540,6 +554,25 @@ void TaskRun::reportCheckFailure(std::size_t motion, double t, const JointVector
 
 // The first collision of every motion that has one (in order), empty when the trajectory is free. Motions marked
 // valid are skipped; those found free are marked.
+std::vector<CheckFailure> TaskRun::aheadFailures(const Trajectory& trajectory, const SpanTimings& runs,
+                                                 const std::vector<std::pair<int, int>>& ranges,
+                                                 const std::vector<std::optional<RecheckResult>>& ahead) const {
+  // A run taken from `runs` starts where its span does: a state found colliding on the run alone is on the
+  // trajectory that much later.
+  std::vector<CheckFailure> failures;
+  for (std::size_t i = 0; i < ahead.size() && i < ranges.size(); ++i) {
+    if (!ahead[i] || ahead[i]->valid) continue;
+    const auto first = static_cast<std::size_t>(ranges[i].first), last = static_cast<std::size_t>(ranges[i].second);
+    const std::optional<std::size_t> run = runs.keptRun(first, last);
+    const auto span = std::find_if(trajectory.spans.begin(), trajectory.spans.end(), [&](const Trajectory::Span& x) {
+      return run && x.first_segment == static_cast<int>(*run);
+    });
+    if (span == trajectory.spans.end()) continue;  // not taken as checked: checked again on the trajectory
+    failures.push_back(CheckFailure{i, span->t0 + ahead[i]->t, ahead[i]->q});
+  }
+  return failures;
+}
+
 RecheckOptions TaskRun::recheckOptions() const {
   RecheckOptions recheck;
   recheck.check_step = options_.check_step;
