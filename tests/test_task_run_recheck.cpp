@@ -10,9 +10,11 @@
 
 #include "puma_blocks/task/background_timing.h"
 #include "puma_blocks/task/run_recheck.h"
+#include "puma_blocks/task/task_solver.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
 #include "recheck_test_support.h"
 #include "test_collision_support.h"
+#include "test_task_support.h"
 #include "trajectory_test_support.h"
 
 namespace puma_blocks {
@@ -157,6 +159,32 @@ TEST(Concurrency, BackgroundTimingRechecksEachMotionAsRunRecheckDoes) {
       SCOPED_TRACE(i);
       expectSameResult(checks[i], here.results()[i]);
     }
+  }
+}
+
+// seed-5's solve rounds four blends less after the re-check finds them through an obstacle: found on the runs ahead
+// (their collisions placed on the trajectory from them), the repair makes the very trajectory it makes from the
+// whole trajectory's re-check, on one thread and two.
+TEST(RunRecheck, TheBlendRepairFromTheRunsCollisionsIsTheWholeTrajectorys) {
+  test::Fixture f = test::load("seed-5-two-stacks");
+  f.options.recheck_ahead = false;
+  f.options.threads = 1;
+  const TaskResult whole = solveTask(f.robot, f.scenario, f.matrix, f.options);
+  ASSERT_TRUE(whole.solved) << whole.failure;
+  ASSERT_GT(whole.blends_reduced, 0) << "expected blends to repair, so that the test is not vacuous";
+  for (const unsigned threads : {1u, 2u}) {
+    SCOPED_TRACE(testing::Message() << threads << " threads");
+    f.options.recheck_ahead = true;
+    f.options.threads = threads;
+    const TaskResult ahead = solveTask(f.robot, f.scenario, f.matrix, f.options);
+    ASSERT_TRUE(ahead.solved) << ahead.failure;
+    EXPECT_EQ(ahead.blends_reduced, whole.blends_reduced);
+    ASSERT_EQ(ahead.trajectory.points.size(), whole.trajectory.points.size());
+    for (std::size_t i = 0; i < whole.trajectory.points.size(); ++i)
+      ASSERT_EQ(ahead.trajectory.points[i].q, whole.trajectory.points[i].q) << "sample " << i;
+    EXPECT_EQ(ahead.min_clearance, whole.min_clearance);
+    // Most of the checking was done on the runs, and less of it in all.
+    EXPECT_LT(ahead.recheck_bounds, whole.recheck_bounds);
   }
 }
 

@@ -363,7 +363,9 @@ TaskResult TaskRun::run() {
   const JointVector start = startConfiguration();
   JointVector q = start;
   if ((options_.threads == 0 ? defaultThreads() : options_.threads) > 1)
-    background_timing_ = std::make_unique<BackgroundTiming>(options_.limits, options_.timing, recheckOptions());
+    background_timing_ = std::make_unique<BackgroundTiming>(
+        options_.limits, options_.timing,
+        options_.recheck_ahead ? std::optional<RecheckOptions>(recheckOptions()) : std::nullopt);
 
   const Clock::time_point ts = Clock::now();
   task_ = abstractTask(scenario_, world_);
@@ -466,7 +468,7 @@ void TaskRun::timeAndCheck() {
     ahead = background_timing_->checks();
   }
   background_timing_.reset();
-  if (!prepared) {
+  if (!prepared && options_.recheck_ahead) {
     const Clock::time_point t1 = Clock::now();
     std::tie(prepared, ahead) = timeAndCheckRuns(segments);
     check_s += secondsSince(t1);
@@ -484,7 +486,7 @@ void TaskRun::timeAndCheck() {
         std::vector<CheckFailure> known;  // collisions found ahead, on this trajectory
         if (first_round) {
           first_round = false;
-          known = aheadFailures(t, *prepared, ranges, ahead);
+          if (prepared) known = aheadFailures(t, *prepared, ranges, ahead);
           for (std::size_t i = 0; i < motions_.size() && i < ahead.size(); ++i) motion_valid[i] = ahead[i] && ahead[i]->valid;
         } else {
           for (std::size_t i = 0; i < motions_.size(); ++i)

@@ -116,6 +116,11 @@ struct TaskOptions {
   /// next are planned (BackgroundTiming), and a transfer's via-point candidates are checked side by side
   /// (PlanOptions::threads). The answers, and so the trajectory, are the same with any number.
   unsigned threads = 0;
+  /// Re-check each motion that lies in one blended run on that run as soon as the timing has it (RunRecheck), on
+  /// the background timing's thread while the next motions are planned (or, without one, before the final timing),
+  /// so that the final re-check finds most motions done. The trajectory is the same either way; the counts of
+  /// checks differ. False: every motion is re-checked on the whole trajectory only (for comparison).
+  bool recheck_ahead = true;
   /// Called with one line of progress per move (may be empty).
   std::function<void(const std::string&)> progress;
 };
