@@ -123,9 +123,9 @@ class TaskRun {
                                           const std::vector<std::pair<int, int>>& ranges,
                                           const std::vector<std::optional<RecheckResult>>& ahead) const;
   // The runs of `segments` (all the motions') timed and each motion re-checked on its run, here: what the
-  // background timing does while the task plans, where it could not.
+  // background timing does while the task plans, where it could not. The checks' time is added to `check_s`.
   std::pair<std::unique_ptr<SpanTimings>, std::vector<std::optional<RecheckResult>>> timeAndCheckRuns(
-      const std::vector<PathSegment>& segments) const;
+      const std::vector<PathSegment>& segments, double& check_s) const;
   void reportCheckFailure(std::size_t motion, double t, const JointVector& q);
   void measureMotions();
   void measureDurations();
@@ -468,11 +468,7 @@ void TaskRun::timeAndCheck() {
     ahead = background_timing_->checks();
   }
   background_timing_.reset();
-  if (!prepared && options_.recheck_ahead) {
-    const Clock::time_point t1 = Clock::now();
-    std::tie(prepared, ahead) = timeAndCheckRuns(segments);
-    check_s += secondsSince(t1);
-  }
+  if (!prepared && options_.recheck_ahead) std::tie(prepared, ahead) = timeAndCheckRuns(segments, check_s);
   for (const std::optional<RecheckResult>& r : ahead) {
     if (!r) continue;
     result_.checked_states += r->exact_checks;
@@ -554,8 +550,6 @@ void TaskRun::reportCheckFailure(std::size_t motion, double t, const JointVector
   result_.failed_move = motion_move_[motion];
 }
 
-// The first collision of every motion that has one (in order), empty when the trajectory is free. Motions marked
-// valid are skipped; those found free are marked.
 std::vector<CheckFailure> TaskRun::aheadFailures(const Trajectory& trajectory, const SpanTimings& runs,
                                                  const std::vector<std::pair<int, int>>& ranges,
                                                  const std::vector<std::optional<RecheckResult>>& ahead) const {
@@ -583,18 +577,23 @@ RecheckOptions TaskRun::recheckOptions() const {
 }
 
 std::pair<std::unique_ptr<SpanTimings>, std::vector<std::optional<RecheckResult>>> TaskRun::timeAndCheckRuns(
-    const std::vector<PathSegment>& segments) const {
+    const std::vector<PathSegment>& segments, double& check_s) const {
   auto timings = std::make_unique<SpanTimings>();
   RunRecheck runs(recheckOptions(), options_.timing.dt);
   for (const PlannedMotion& m : motions_) runs.add(m.segments.size(), m.checker);
   try {
-    runs.check(*timings, timings->prepare(segments, 0, options_.limits, options_.timing));
+    const std::size_t timed = timings->prepare(segments, 0, options_.limits, options_.timing);
+    const Clock::time_point t0 = Clock::now();
+    runs.check(*timings, timed);
+    check_s += secondsSince(t0);
   } catch (const InputError&) {
-    // Segments that do not time are reported by the timing that follows; what was checked stays good.
+    // Segments that do not time are reported by the timing that follows.
   }
   return {std::move(timings), runs.results()};
 }
 
+// The first collision of every motion that has one (in order), empty when the trajectory is free. Motions marked
+// valid are skipped; those found free are marked.
 std::vector<CheckFailure> TaskRun::checkTrajectory(const Trajectory& trajectory, std::vector<bool>& valid) {
   // Every motion re-checked on its own scene, along the timed trajectory: continuously where distance bounds
   // vouch for it, state by state finer than the planner checked where they cannot. The motions are independent
