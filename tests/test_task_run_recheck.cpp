@@ -55,12 +55,7 @@ std::vector<std::vector<PathSegment>> fourMotions() {
   return {free_start, through_wall, function, free_end};
 }
 
-TimingOptions blended() {
-  TimingOptions options;
-  options.blend = true;
-  options.max_deviation = 0.1;
-  return options;
-}
+TimingOptions blended() { return test::blendedTiming(0.1); }
 
 RecheckOptions recheckOptions() {
   RecheckOptions o;

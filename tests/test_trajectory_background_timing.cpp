@@ -36,12 +36,7 @@ std::vector<std::vector<PathSegment>> threeMotions() {
   return {first, second, third, fourth};
 }
 
-TimingOptions blended() {
-  TimingOptions options;
-  options.blend = true;
-  options.max_deviation = 0.2;
-  return options;
-}
+TimingOptions blended() { return test::blendedTiming(0.2); }
 
 TEST(TimeParameterize, RunsPreparedMotionByMotionGiveTheFreshTimingToTheBit) {
   const KinematicLimits limits = pumaLimits();

@@ -9,11 +9,20 @@
 
 #include "puma_blocks/common/types.h"
 #include "puma_blocks/trajectory/kinematic_limits.h"
+#include "puma_blocks/trajectory/time_parameterization.h"
 #include "puma_blocks/trajectory/trajectory.h"
 
 namespace puma_blocks::test {
 
 inline KinematicLimits pumaLimits() { return loadKinematicLimits(defaultLimitsPath()); }
+
+/// The blended timing, corners rounded within `max_deviation` (rad).
+inline TimingOptions blendedTiming(double max_deviation) {
+  TimingOptions options;
+  options.blend = true;
+  options.max_deviation = max_deviation;
+  return options;
+}
 
 inline double norm(const JointVector& a) {
   double s = 0.0;
