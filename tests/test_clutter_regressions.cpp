@@ -1,5 +1,5 @@
 // Regression scenes, one a failure kind seen on cluttered tables (benchmarks/clutter_scenes.py, seed 1: scenes 3, 7,
-// 31 and 41 of 72, scenes 106 and 108 of 200). Each once failed with top-down grasps and the fewest moves alone; each is now
+// 31 and 41 of 72, scenes 106 and 108 of 200; seeds 27 and 28: scenes 23 and 58 of 200). Each once failed with top-down grasps and the fewest moves alone; each is now
 // built, correctly, in the moves the test names, with the grasp kind that made it possible. With top-down grasps
 // only, the same scene still fails where it did, naming the block: the grasps, not a change of scene, solve it.
 
@@ -100,6 +100,19 @@ const RegressionScene kScenes[] = {
      joined({stack("s1b", "0.3320 0.7368", 2), stack("s2b", "0.1689 0.6383", 3), stack("s3b", "0.3938 0.7930", 2),
              stack("s4b", "0.3985 0.6460", 1)}),
      "s4b1, s3b1, s2b1, s1b2, s3b2, s1b1, s2b3, s2b2", "s3b1", "", 1, "table strategy", "s3b2"},
+    // A block at the second level 13 cm from a five-high stack, wall and shelf (clutter_scenes.py --seed 27, scene
+    // 23): no grasp of any kind is free while the stack's three blocks above its level stand, and no other try
+    // sets them aside; setting all three aside first does, still in the fewest moves.
+    {"three-neighbours-set-aside-last", true,
+     joined({stack("s1b", "0.1293 0.7016", 3), stack("s2b", "0.1981 0.5942", 5)}),
+     "s1b1, s2b1, s2b2, s2b4, s1b2, s1b3, s2b3, s2b5", "s1b2", "", 0,
+     "setting 's2b5' and 's2b4' and 's2b3' aside first"},
+    // The same beside a six-high stack 11 cm off (--seed 28, scene 58): its top four set aside, two moves beyond the
+    // fewest.
+    {"four-neighbours-set-aside-last", true,
+     joined({stack("s1b", "0.1777 0.6779", 2), stack("s2b", "0.2185 0.5770", 6)}),
+     "s1b2, s2b6, s2b5, s2b1, s1b1, s2b2, s2b3, s2b4", "s1b2", "", 2,
+     "setting 's2b6' and 's2b5' and 's2b4' and 's2b3' aside first"},
 };
 
 class ClutterRegression : public ::testing::TestWithParam<RegressionScene> {};

@@ -750,7 +750,7 @@ constexpr double kClearingRadius = 0.15;
 
 // Where no grasp of a block was free where it stood (the failed move's pick): the blocks of the other stacks within
 // kClearingRadius that stand above its level (what a wrist coming down to it meets), in the scene as given, tops
-// first. Empty when there are none, or more than two (the fewest moves plus two is as far as the recovery goes).
+// first. Empty when there are none.
 std::vector<int> neighboursToClear(const Scenario& scenario, const TaskResult& first) {
   std::vector<int> out;
   if (first.blocked_block < 0 || first.failed_move < 0) return out;
@@ -766,14 +766,19 @@ std::vector<int> neighboursToClear(const Scenario& scenario, const TaskResult& f
   std::stable_sort(out.begin(), out.end(), [&](int a, int b) {
     return scenario.blocks[static_cast<std::size_t>(a)].position.z() > scenario.blocks[static_cast<std::size_t>(b)].position.z();
   });
-  if (out.size() > 2) out.clear();
   return out;
 }
+
+// Neighbours set aside first, at most this many, are tried before the other alternatives: each can cost a move
+// beyond the fewest, and past two the table strategy often needs fewer. More are tried after them, a last resort
+// (a six-high stack 11 cm from the block: its top four set aside, two moves beyond the fewest).
+constexpr std::size_t kClearedFirst = 2;
 
 // The alternatives the recovery tries after the task as asked (`first`), in order.
 std::vector<std::pair<std::string, TaskOptions>> alternatives(const TaskOptions& asked, const Scenario& scenario,
                                                               const TaskResult& first) {
   std::vector<std::pair<std::string, TaskOptions>> out;
+  std::optional<std::pair<std::string, TaskOptions>> clearing;
   TaskOptions o = asked;
   if (asked.clear_first.empty()) {
     o.clear_first = neighboursToClear(scenario, first);
@@ -781,9 +786,13 @@ std::vector<std::pair<std::string, TaskOptions>> alternatives(const TaskOptions&
       std::string what = "setting ";
       for (std::size_t i = 0; i < o.clear_first.size(); ++i)
         what += (i ? " and '" : "'") + scenario.blocks[static_cast<std::size_t>(o.clear_first[i])].name + "'";
-      out.emplace_back(what + " aside first (clearing '" +
+      clearing.emplace(what + " aside first (clearing '" +
                            scenario.blocks[static_cast<std::size_t>(first.blocked_block)].name + "')",
                        o);
+      if (o.clear_first.size() <= kClearedFirst) {
+        out.push_back(std::move(*clearing));
+        clearing.reset();
+      }
     }
     o = asked;
   }
@@ -800,6 +809,7 @@ std::vector<std::pair<std::string, TaskOptions>> alternatives(const TaskOptions&
       out.emplace_back("table strategy, roomy spots", o);
     }
   }
+  if (clearing) out.push_back(std::move(*clearing));
   return out;
 }
 
