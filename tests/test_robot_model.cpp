@@ -204,6 +204,34 @@ TEST(RobotModelRejects, APercentOutsideCommentsBeforeTheParserSeesIt) {
   EXPECT_NO_THROW(RobotModel::fromUrdfString(commented, "commented.urdf"));
 }
 
+// A "<!--" that is no comment, inside an attribute value (the fuzzer's second crash): left unclosed it once hid the
+// '%' after it, and closed there it is blanked like any comment, so urdfdom reads no '%' either way.
+TEST(RobotModelRejects, APercentAfterACommentOpeningInsideAnAttribute) {
+  const std::string shipped = shippedText();
+  const std::size_t robot = shipped.find("<robot");
+  ASSERT_NE(robot, std::string::npos);
+  const std::size_t body = shipped.find('>', robot) + 1;
+  // Last in the file, where no "-->" of a later comment closes it.
+  const std::size_t end = shipped.rfind("</robot>");
+  ASSERT_NE(end, std::string::npos);
+  ASSERT_EQ(shipped.find("-->", end), std::string::npos);
+  const std::string unclosed = shipped.substr(0, end) + "<link name=\"a <!--\n<d%namirobot\"/>\n" + shipped.substr(end);
+  try {
+    RobotModel::fromUrdfString(unclosed, "unclosed.urdf");
+    FAIL() << "handed a '%' to urdfdom";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has a '%' at line"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("column 3"), std::string::npos) << e.what();
+  }
+  // Closed inside the value: blanked, so the '%' never reaches urdfdom (which then loads or refuses the rest).
+  const std::string closed = shipped.substr(0, body) + "\n<link name=\"a<!-- %n%n%n -->b\"/>" + shipped.substr(body);
+  try {
+    RobotModel::fromUrdfString(closed, "closed.urdf");
+  } catch (const InputError&) {
+  }
+  // The fuzzer's input itself is replayed with the corpus (FuzzCorpusReplay.UrdfsLoadOrAreRefused).
+}
+
 TEST(RobotModelRejects, RevoluteJointWithoutLimit) {
   const std::string text = shippedText();
   const std::string j3 = element(text, "<joint name=\"j3\"", "</joint>");

@@ -1,5 +1,6 @@
 #include "puma_blocks/model/robot_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -17,33 +18,31 @@ namespace puma_blocks {
 
 namespace {
 
-// urdfdom 3.0 hands some texts of the file (an unknown element's name among them) to console_bridge as the printf
-// format of its messages: a '%' there is read as a conversion, and "%n" writes through a stray pointer (the
-// fuzzer's crash, tests/fuzz/corpus_urdf/regression-percent-in-element-name.urdf). No '%' may reach it outside a
-// comment, which it does not read.
-void rejectPercentOutsideComments(const std::string& xml, const std::string& source) {
-  std::size_t line = 1, line_start = 0;
-  for (std::size_t i = 0; i < xml.size(); ++i) {
-    if (xml.compare(i, 4, "<!--") == 0) {
-      const std::size_t end = xml.find("-->", i + 4);
-      if (end == std::string::npos) return;  // an unclosed comment: the parser reports it
-      for (std::size_t k = i; k < end; ++k)
-        if (xml[k] == '\n') {
-          ++line;
-          line_start = k + 1;
-        }
-      i = end + 2;
-      continue;
-    }
-    if (xml[i] == '\n') {
-      ++line;
-      line_start = i + 1;
-    } else if (xml[i] == '%') {
-      throw InputError(source, "", "has a '%' at line " + std::to_string(line) + ", column " +
-                                       std::to_string(i - line_start + 1) +
-                                       ": expected none outside comments (urdfdom would read it as a printf format)");
-    }
+// urdfdom 3.0 hands some texts of the file (an unknown element's name, an attribute's value) to console_bridge as
+// the printf format of its messages: a '%' there is read as a conversion, and "%n" writes through a stray pointer
+// (tests/fuzz/corpus_urdf/regression-percent-in-element-name.urdf). So urdfdom must never see a '%'. A comment may
+// hold one: every closed comment is blanked (each byte but the newlines made a space, so lines and columns stay) in
+// the text urdfdom reads, and a '%' left anywhere else is refused. Blanking, rather than skipping comments while
+// looking for '%', holds however the parser reads a "<!--" that is no comment: one inside an attribute value, left
+// unclosed, once let the '%' after it through (regression-unclosed-comment-in-attribute.urdf).
+std::string blankCommentsRefusingPercent(const std::string& xml, const std::string& source) {
+  std::string text = xml;
+  for (std::size_t i = text.find("<!--"); i != std::string::npos; i = text.find("<!--", i)) {
+    const std::size_t end = text.find("-->", i + 4);
+    if (end == std::string::npos) break;  // unclosed: left as it is for the parser to report
+    for (std::size_t k = i; k < end + 3; ++k)
+      if (text[k] != '\n') text[k] = ' ';
+    i = end + 3;
   }
+  const std::size_t at = text.find('%');
+  if (at != std::string::npos) {
+    const std::size_t line_start = at == 0 ? 0 : text.rfind('\n', at - 1) + 1;  // npos + 1 is 0
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    throw InputError(source, "", "has a '%' at line " + std::to_string(line) + ", column " +
+                                     std::to_string(at - line_start + 1) +
+                                     ": expected none outside comments (urdfdom would read it as a printf format)");
+  }
+  return text;
 }
 
 Pose toPose(const urdf::Pose& p) {
@@ -304,14 +303,14 @@ class RobotModelBuilder {
 RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& source) {
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(source, "", "is empty; expected URDF XML");
   requireText(xml, source, "a URDF text file");
-  rejectPercentOutsideComments(xml, source);
+  const std::string text = blankCommentsRefusingPercent(xml, source);
   urdf::ModelInterfaceSharedPtr urdf;
   std::string reason;
   {
     static std::mutex parse_mutex;
     const std::lock_guard<std::mutex> lock(parse_mutex);
     UrdfErrorCollector errors;
-    urdf = urdf::parseURDF(xml);
+    urdf = urdf::parseURDF(text);
     reason = errors.firstError();
   }
   if (!urdf)
