@@ -2,6 +2,7 @@
 // for the same seed apart from wall-clock fields), and bad input.
 
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -148,6 +149,46 @@ TEST(CliPlan, SameSeedSamePathAndExitCodes) {
   EXPECT_EQ(runCli("plan scenarios/seed-5-two-stacks.yaml " + q_from + " --to 0 500 0 0 0 0").code, 2);
   // A microsecond is not enough: not solved (1).
   EXPECT_EQ(runCli("plan scenarios/seed-5-two-stacks.yaml " + q_from + " " + q_to + " --time-limit 0.000001").code, 1);
+}
+
+// OMPL's names for a planner work where ours do, on the command line and in a scenario; a planner or parameter the
+// scenario file gets wrong is that file's error, naming it and the field.
+TEST(CliPlan, TakesOmplsPlannerNamesAndBlamesTheScenarioFileForItsOwn) {
+  const std::string query = "--from 0 90 -90 0 0 0 --deg --to 85.289 49.510 -176.221 0 -53.289 -94.711 --seed 5 --json";
+  const auto ours = runCli("plan scenarios/seed-5-two-stacks.yaml " + query + " --planner rrtconnect");
+  const auto omplName = runCli("plan scenarios/seed-5-two-stacks.yaml " + query + " --planner RRTConnect");
+  ASSERT_EQ(ours.code, 0) << ours.err;
+  ASSERT_EQ(omplName.code, 0) << omplName.err;
+  EXPECT_EQ(nlohmann::json::parse(omplName.out)["planner"], "rrtconnect");
+  EXPECT_EQ(nlohmann::json::parse(ours.out)["path"].dump(), nlohmann::json::parse(omplName.out)["path"].dump());
+
+  std::string text = readFile(dataPath("scenarios/seed-5-two-stacks.yaml"));
+  const std::string planning = "planning: {planner: rrtconnect,";
+  const std::size_t at = text.find(planning);
+  ASSERT_NE(at, std::string::npos);
+  const auto withPlanning = [&](const std::string& name, const std::string& replacement) {
+    static const testing_support::ScratchDir scratch("cli_planner_names");
+    const std::string path = scratch.fresh(name, false).string();
+    std::string changed = text;
+    changed.replace(at, planning.size(), replacement);
+    std::ofstream(path) << changed;
+    return path;
+  };
+  const std::string kpiece = withPlanning("kpiece.yaml", "planning: {planner: geometric_KPIECE1,");
+  const auto viaFile = runCli("plan '" + kpiece + "' " + query);
+  ASSERT_EQ(viaFile.code, 0) << viaFile.err;
+  EXPECT_EQ(nlohmann::json::parse(viaFile.out)["planner"], "kpiece");
+
+  const std::string typo = withPlanning("typo.yaml", "planning: {planner: rrtconect,");
+  const auto bad = runCli("plan '" + typo + "' " + query);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find(typo + ": planning.planner: unknown planner 'rrtconect'"), std::string::npos) << bad.err;
+  const std::string param = withPlanning("param.yaml", "planning: {params: {rnage: 0.5}, planner: rrtconnect,");
+  const auto badParam = runCli("plan '" + param + "' " + query);
+  EXPECT_EQ(badParam.code, 2);
+  EXPECT_NE(badParam.err.find(param + ": planning.params.rnage: planner 'RRTConnect' has no parameter 'rnage'"),
+            std::string::npos)
+      << badParam.err;
 }
 
 // The attempts run side by side on --threads and are gathered in order: the same path on one thread or three.

@@ -72,6 +72,23 @@ TEST(PlannerRegistry, KnowsOmplPlannersAndRejectsUnknownNamesAndParameters) {
   EXPECT_THROW(setPlannerParams(*planner, {{"no_such_parameter", "1"}}), InputError);
 }
 
+// OMPL's own names for the planners (each class's getName(), as its benchmark logs write them with a "geometric_"
+// prefix) name the same planner as the keys; anything else is left as given, for the error to quote.
+TEST(PlannerRegistry, TakesOmplsOwnNamesForEachPlanner) {
+  auto si = std::make_shared<ompl::base::SpaceInformation>(makeJointSpace(*scene().robot));
+  for (const std::string& key : plannerNames()) {
+    const std::string ompl_name = makePlanner(key, si)->getName();
+    EXPECT_EQ(canonicalPlannerName(ompl_name), key) << ompl_name;
+    EXPECT_EQ(canonicalPlannerName("geometric_" + ompl_name), key) << ompl_name;
+    EXPECT_EQ(canonicalPlannerName(key), key);
+  }
+  EXPECT_EQ(canonicalPlannerName("LazyLBTRRT"), "lazylbtrrt");  // withheld: its reason, not "unknown"
+  EXPECT_EQ(canonicalPlannerName("RRTConnect2"), "RRTConnect2");
+  EXPECT_EQ(canonicalPlannerName(""), "");
+  EXPECT_EQ(makePlanner("KPIECE1", si)->getName(), "KPIECE1");
+  EXPECT_TRUE(plannerUsesProjection("KPIECE1"));
+}
+
 // Every planner offered runs on the arm's problem without crashing (OMPL 1.5.2's LazyLBTRRT aborted the process
 // here, so it is withheld with a reason), and whatever it returns is a valid path or a reported failure.
 TEST(PlannerRegistry, EveryPlannerOfferedRunsAShortQueryAndWithheldOnesSayWhy) {

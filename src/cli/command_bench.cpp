@@ -35,7 +35,8 @@ std::vector<std::string> splitList(const std::string& text) {
 }
 
 std::vector<std::string> plannersFrom(const po::variables_map& vm) {
-  const std::vector<std::string> planners = splitList(vm["planners"].as<std::string>());
+  std::vector<std::string> planners = splitList(vm["planners"].as<std::string>());
+  for (std::string& p : planners) p = canonicalPlannerName(p);
   if (planners.empty()) throw UsageError("--planners: expected a comma-separated list, e.g. rrt,rrtconnect");
   const std::vector<std::string> known = plannerNames();
   for (std::size_t i = 0; i < planners.size(); ++i) {

@@ -26,7 +26,7 @@ StateChecker checkerFrom(const po::variables_map& vm) {
 
 PlanOptions planOptionsFrom(const po::variables_map& vm, const Scene& scene) {
   PlanOptions o = planOptionsOf(scene.scenario.planning);
-  if (vm.count("planner")) o.planner = vm["planner"].as<std::string>();
+  if (vm.count("planner")) o.planner = canonicalPlannerName(vm["planner"].as<std::string>());
   if (vm.count("time-limit")) o.time_limit = vm["time-limit"].as<double>();
   if (vm.count("seed")) o.seed = vm["seed"].as<std::uint64_t>();
   o.simplify = vm.count("no-simplify") == 0;  // only plan offers --no-simplify

@@ -1,5 +1,7 @@
 #include "puma_blocks/planning/planner_registry.h"
 
+#include <algorithm>
+#include <cctype>
 #include <functional>
 #include <map>
 #include <set>
@@ -156,7 +158,7 @@ bool plannerUsesProjection(const std::string& name) {
   // Those whose setup() asks SelfConfig::configureProjectionEvaluator for the default projection
   // (PlannerRegistry.ThePlannersThatUseTheProjectionAreThoseListed holds the list to what each does).
   static const std::set<std::string> users = {"bkpiece", "kpiece", "lbkpiece", "pdst", "projest", "sbl", "stride"};
-  return users.count(name) > 0;
+  return users.count(canonicalPlannerName(name)) > 0;
 }
 
 std::vector<std::string> plannerNames() {
@@ -165,8 +167,22 @@ std::vector<std::string> plannerNames() {
   return names;
 }
 
-ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
+std::string canonicalPlannerName(const std::string& given) {
+  // OMPL's names for the planners whose keys here are not their lower-case class names.
+  static const std::map<std::string, std::string> ompl_names = {
+      {"bkpiece1", "bkpiece"}, {"kpiece1", "kpiece"}, {"lbkpiece1", "lbkpiece"},
+      {"sparstwo", "spars2"},  {"kbitstar", "bitstar"}, {"rrt#", "rrtsharp"}};
+  static const std::string prefix = "geometric_";
+  std::string key = given;
+  std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (key.compare(0, prefix.size(), prefix) == 0) key.erase(0, prefix.size());
+  if (const auto alias = ompl_names.find(key); alias != ompl_names.end()) key = alias->second;
+  return factories().count(key) > 0 || withheld().count(key) > 0 ? key : given;
+}
+
+ob::PlannerPtr makePlanner(const std::string& given, const ob::SpaceInformationPtr& si) {
   configureOmplLogging();
+  const std::string name = canonicalPlannerName(given);
   const auto it = factories().find(name);
   if (const auto w = withheld().find(name); w != withheld().end())
     throw InputError("", "planner", "planner '" + name + "' is not available: " + w->second);

@@ -35,7 +35,8 @@ std::shared_ptr<const RobotModel> loadRobot(const std::string& urdf_path = defau
 SelfCollisionMatrix loadSelfCollisionMatrix(const RobotModel& robot);
 
 /// \brief Loads a scenario file, the robot it names (its `robot.urdf`, else the shipped Puma 560), the shipped
-/// self-collision matrix and the shipped joint limits (defaultLimitsPath()).
+/// self-collision matrix and the shipped joint limits (defaultLimitsPath()). The scenario's planner is checked
+/// with its parameters and renamed to its name in plannerNames() (OMPL's own, "RRTConnect", are taken too).
 /// \param scenario_path a scenario YAML file (see loadScenario() for the format).
 /// \throws InputError for any invalid file, with the same message the CLI prints. Thread safe.
 Workcell loadWorkcell(const std::string& scenario_path);

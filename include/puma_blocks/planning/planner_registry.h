@@ -13,7 +13,13 @@ namespace puma_blocks {
 /// \brief Names accepted by makePlanner(), lower case ("rrt", "rrtconnect", "prm", "rrtstar", "bitstar", ...).
 std::vector<std::string> plannerNames();
 
-/// \brief A new planner of the named kind. \throws InputError (field "planner") listing the valid names.
+/// \brief The name of plannerNames() that `given` means, else `given` unchanged. Besides those names it takes
+/// OMPL's own: the planner classes' getName() in any case ("RRTConnect", "KPIECE1", "SPARStwo", "kBITstar"), as
+/// OMPL's benchmark logs and Planner Arena show them, with or without their "geometric_" prefix; "RRT#" too.
+std::string canonicalPlannerName(const std::string& given);
+
+/// \brief A new planner of the named kind (any name canonicalPlannerName() takes).
+/// \throws InputError (field "planner") listing the valid names.
 ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
 
 /// \brief Whether the named planner uses its space's default projection (KPIECE, BKPIECE, LBKPIECE, SBL, PDST,
