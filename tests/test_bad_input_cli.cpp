@@ -114,6 +114,20 @@ TEST(BadInputCli, AnUnknownCheckerExitsTwoOnEveryCommandThatPlans) {
   }
 }
 
+// program_options alone would read "-1" into an unsigned seed or count as 2^64 - 1 and run with it.
+TEST(BadInputCli, ANegativeSeedOrCountExitsTwoNamingTheOption) {
+  for (const std::string command : {"solve scenarios/seed-4-one-stack.yaml --quiet --seed -1",
+                                    "bench scenarios/seed-4-one-stack.yaml --runs 1 --query home --quiet --seed=-3",
+                                    "plan scenarios/seed-4-one-stack.yaml --from 0 0 0 0 0 0 --to 0.1 0 0 0 0 0 --seed -1",
+                                    "self-collision-matrix --samples -5"}) {
+    const CliRun run = runCli(command, "bad_input_negative");
+    EXPECT_EQ(run.code, 2) << command << ": " << run.err;
+    EXPECT_NE(run.err.find("expected a non-negative whole number, got '-"), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty()) << command;
+  }
+  EXPECT_EQ(runCli("plan scenarios/seed-4-one-stack.yaml --from 0 0 0 0 0 0 --to 0.1 0 0 0 0 0 --seed 7").code, 0);
+}
+
 TEST(BadInputCli, PlanMarginOutOfRangeOrTooLargeForTheStartExitsTwo) {
   const std::string plan = "plan scenarios/seed-4-one-stack.yaml --from 0 0 0 0 0 0 --to 0.1 0 0 0 0 0";
   for (const std::string margin : {"-0.001", "nan", "inf"}) {

@@ -56,7 +56,7 @@ int runPlan(const std::vector<std::string>& args) {
       ("threads", po::value<long>()->default_value(0),
        "threads the attempts run on side by side (0: one a core, at most 4); the path is the same with any")
       ("checker", po::value<std::string>()->default_value("spheres"), kCheckerHelp)
-      ("margin", po::value<double>()->default_value(PlanOptions{}.max_step / 2.0),
+      ("margin", numberDefaulting(PlanOptions{}.max_step / 2.0),
        "clearance kept from the obstacles, the table and the blocks, m; at least half the motion resolution "
        "(0.0025) makes the checks every 5 mm prove the whole motion free (0: the shapes as they are)")
       ("json", "print the result as JSON")

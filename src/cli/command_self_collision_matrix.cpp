@@ -19,7 +19,7 @@ int runSelfCollisionMatrix(const std::vector<std::string>& args) {
       ("help", "show this help")
       ("samples", po::value<std::size_t>()->default_value(200000), "uniform joint samples within the limits")
       ("seed", po::value<std::uint64_t>()->default_value(1), "random seed")
-      ("padding", po::value<double>()->default_value(0.01),
+      ("padding", numberDefaulting(0.01),
        "metres; a pair is 'never' in contact only if never within this distance")
       ("out", po::value<std::string>(), "write the matrix SRDF here (default: print it)")
       ("urdf", po::value<std::string>(), "robot URDF (default: the shipped puma560/puma560.urdf)");

@@ -162,14 +162,14 @@ int runSolve(const std::vector<std::string>& args) {
       ("timing", po::value<std::string>()->default_value("blend"),
        "blend: stop only at the start, each grasp and release, and the end, corners rounded; stop: rest-to-rest "
        "at every waypoint (the old timing, for comparison)")
-      ("max-deviation", po::value<double>()->default_value(kTaskMaxDeviation),
+      ("max-deviation", numberDefaulting(kTaskMaxDeviation),
        "largest distance of a blend from the planned path, rad (joint space)")
-      ("margin", po::value<double>()->default_value(TaskOptions{}.margin),
+      ("margin", numberDefaulting(TaskOptions{}.margin),
        "clearance kept from the obstacles, the table and other blocks outside the straight tool lines, m")
-      ("approach-height", po::value<double>()->default_value(TaskOptions{}.approach_height),
+      ("approach-height", numberDefaulting(TaskOptions{}.approach_height),
        "length of each tool line to a grasp or release, m: the last 5 cm straight, the rest free to round into "
        "the transfer (0.06 to 0.3)")
-      ("task-time-limit", po::value<double>()->default_value(TaskOptions{}.task_time_limit),
+      ("task-time-limit", numberDefaulting(TaskOptions{}.task_time_limit),
        "when geometry refuses a move, try the task again with alternatives (roomy set-aside spots, the table "
        "strategy) started within this many seconds of the start; 0: no retries")
       ("top-down-only", "grasp and place every block from above only (no side or angled grasps where that fails)")
@@ -183,7 +183,7 @@ int runSolve(const std::vector<std::string>& args) {
        "timings each transfer may spend moving its vertices to where the blended motion is fastest (400: seed-5 "
        "3.8 % faster for about 0.1 s more); 0: none")
       ("strict-margin", "a move that cannot keep the margin fails (default: it keeps half, then none, and says so)")
-      ("sample-period", po::value<double>()->default_value(TimingOptions{}.dt), "trajectory sample period, s")
+      ("sample-period", numberDefaulting(TimingOptions{}.dt), "trajectory sample period, s")
       ("threads", po::value<long>()->default_value(0),
        "threads for the final re-check, the clearances and the planner attempts (--attempts), and with two or more "
        "the motions timed while the next are planned and the via-point candidates checked side by side (0: one a "

@@ -30,6 +30,10 @@ JointVector jointVectorFrom(const po::variables_map& vm, const std::string& key,
 /// The --threads value (0: one a core, see defaultThreads()); throws UsageError outside 0 to 64.
 unsigned threadsFrom(const po::variables_map& vm);
 
+/// A double option with a default, shown in --help as its shortest exact decimal ("0.005", where
+/// program_options' own text would be "0.0050000000000000001").
+po::typed_value<double>* numberDefaulting(double value);
+
 /// Prints "Usage: puma-blocks NAME SYNOPSIS" and the option table.
 void printCommandHelp(std::ostream& out, const std::string& name, const std::string& synopsis,
                       const std::string& description, const po::options_description& options);
