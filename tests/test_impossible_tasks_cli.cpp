@@ -128,7 +128,7 @@ TEST(ImpossibleTasksCli, BlockWalledInOnEverySideAndAboveHasNoGrasp) {
   expectNotSolved(file, dir, 0,
                   {0, "move 1 of 1 (caged to tower)",
                    "no collision-free top-down grasp of 'caged' at (0.250, 0.600, 0.030): every inverse-kinematics "
-                   "solution collides"});
+                   "solution collides (12 yaws x every IK branch tried); what they hit: cage-lid in "});
 }
 
 // The fingers in the shelf (`check` confirms: finger_left - shelf, finger_right - shelf), within the limits.

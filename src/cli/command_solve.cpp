@@ -65,6 +65,16 @@ void printAttempts(const TaskResult& r) {
   }
 }
 
+// Its duration against the two lower bounds, and the clearance kept.
+void printMotion(const TaskResult& r, const TaskOptions& o) {
+  std::printf("motion %.2f s, rest-to-rest lower bound %.2f s (%.2fx), %s timing, minimum clearance %.1f mm "
+              "(margin %.1f mm)\n",
+              r.duration_s, r.bound_s, ratio(r.duration_s, r.bound_s), o.timing.blend ? "blended" : "stop",
+              r.min_clearance * 1e3, o.margin * 1e3);
+  std::printf("lower bound with the straight zones at the grasps and releases %.2f s (%.2fx)\n", r.zone_bound_s,
+              ratio(r.duration_s, r.zone_bound_s));
+}
+
 void printSummary(const TaskResult& r, const TaskOptions& o) {
   std::printf("\n%s: %zu moves (fewest possible: %d), strategy %s, planner %s, seed %llu\n",
               r.solved ? "solved" : "FAILED", r.moves.size(), r.lower_bound,
@@ -73,12 +83,10 @@ void printSummary(const TaskResult& r, const TaskOptions& o) {
   if (!r.strategy_rule.empty()) std::printf("seed rule: %s\n", r.strategy_rule.c_str());
   if (!r.solved) std::printf("reason: %s\n", r.failure.c_str());
   printAttempts(r);
-  std::printf("motion %.2f s, rest-to-rest lower bound %.2f s (%.2fx), %s timing, minimum clearance %.1f mm "
-              "(margin %.1f mm)\n",
-              r.duration_s, r.bound_s, ratio(r.duration_s, r.bound_s), o.timing.blend ? "blended" : "stop",
-              r.min_clearance * 1e3, o.margin * 1e3);
-  std::printf("lower bound with the straight zones at the grasps and releases %.2f s (%.2fx)\n", r.zone_bound_s,
-              ratio(r.duration_s, r.zone_bound_s));
+  if (!r.solved && r.duration_s <= 0.0)
+    std::printf("motion: none timed (the task failed before any was)\n");
+  else
+    printMotion(r, o);
   if (r.arm_search.solves > 0)
     std::printf("arm search: %d solves, %d arm change%s kept, motion %.2f s -> %.2f s (%+.1f %%%s)\n",
                 r.arm_search.solves, r.arm_search.changes, r.arm_search.changes == 1 ? "" : "s",

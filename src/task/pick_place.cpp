@@ -2,8 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <deque>
+#include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "puma_blocks/common/parallel_for.h"
@@ -255,6 +258,24 @@ class GraspSearch {
 
   /// Whether inverse kinematics found any pose at all: a failure then says the spot is blocked, not out of reach.
   bool reachable() const { return !candidates_.empty(); }
+
+  /// What the candidates run into where they are turned down for a collision, the most often first: "wall in 24
+  /// poses, block:red in 6, the arm itself in 2", counting each object once a candidate; "" when none collides at its
+  /// approach pose or its contact. For failure reports only: a full collision report a candidate (allocates).
+  std::string obstructions() const {
+    std::map<std::string, int> hits;
+    for (const Grasp& g : candidates_) {
+      std::set<std::string> named;
+      for (const CollisionPair& p : collisionsOf(g)) named.insert(partOfArm(p.second) ? "the arm itself" : p.second);
+      for (const std::string& n : named) ++hits[n];
+    }
+    std::vector<std::pair<std::string, int>> sorted(hits.begin(), hits.end());
+    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    std::string text;
+    for (const auto& [name, n] : sorted)
+      text += (text.empty() ? "" : ", ") + name + " in " + std::to_string(n) + (text.empty() ? n == 1 ? " pose" : " poses" : "");
+    return text;
+  }
   const Rejections& rejections() const { return rejected_; }
 
   /// The i-th grasp whose straight motions are free (at most max_candidates of them), or null.
@@ -305,6 +326,23 @@ class GraspSearch {
     return lines;
   }
 
+  // The pairs colliding at g's approach pose, else at its contact going in or coming out; none when both are free.
+  std::vector<CollisionPair> collisionsOf(const Grasp& g) const {
+    if (!approach_.isValid(g.q_above)) return approach_.report(g.q_above).pairs;
+    const std::optional<GraspLines> lines = graspLines(*c_.robot, g);
+    if (!lines) return {};
+    const JointVector& contact = lines->in.back().qTo();
+    if (!in_.isValid(contact)) return in_.report(contact).pairs;
+    if (!out_.isValid(contact)) return out_.report(contact).pairs;
+    return {};
+  }
+
+  bool partOfArm(const std::string& name) const {
+    const std::vector<Link>& links = c_.robot->links();
+    return name.compare(0, 5, "held:") == 0 ||
+           std::any_of(links.begin(), links.end(), [&](const Link& l) { return l.name == name; });
+  }
+
   static std::optional<GraspLines> rejected(int& count) {
     ++count;
     return std::nullopt;
@@ -332,6 +370,11 @@ std::string rejectionText(const GraspSearch::Rejections& r) {
   if (r.approach > 0) text += ", " + std::to_string(r.approach) + " collide at the approach";
   if (r.line_collides > 0) text += ", " + std::to_string(r.line_collides) + " collide on the line";
   return text;
+}
+
+// "; what they hit: wall in 24 poses, ..." for a failure report, or "" when nothing was named.
+std::string whatTheyHit(const std::string& obstructions) {
+  return obstructions.empty() ? "" : "; what they hit: " + obstructions;
 }
 
 // How the tool stands at the approach pose, for "out of reach" failures.
@@ -607,7 +650,8 @@ MovePlan planPickPlaceWith(TaskContext& c, const WorldState& world, const JointV
                              ": out of the arm's reach (no inverse-kinematics solution within the joint limits for the "
                              "tool " + toolDescription(kind, approach) + ")";
     plan.failure += " (" + std::to_string(c.options->yaw_count) +
-                    (kind == GraspKind::TopDown ? " yaws" : " directions") + " x every IK branch tried)";
+                    (kind == GraspKind::TopDown ? " yaws" : " directions") + " x every IK branch tried)" +
+                    whatTheyHit(pick ? picks.obstructions() : places->obstructions());
     plan.no_grasp = pick;
     return plan;
   }
