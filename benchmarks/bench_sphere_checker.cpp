@@ -5,12 +5,16 @@
 //   build/benchmarks/bench_sphere_checker --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // Sets of 4096 states (uniform in the joint limits, seed 42): `free` (FCL-free), `colliding` (FCL-colliding),
-// `random` (as drawn, about 80 % free). Every benchmark reports ns_per_config, the time of one configuration
+// `random` (as drawn, about 80 % free), and `edges`: 256 free motions as a planner asks for them (from an FCL-free
+// state, a random direction, a length uniform up to RRTConnect's default range, free at 64 states by FCL), each
+// sampled at 16 states spread evenly along it, the coarsest batch a motion check sends (lanes 1/16 of the motion
+// apart; later batches are closer still). Every benchmark reports ns_per_config, the time of one configuration
 // (Google Benchmark prints it in seconds with an SI prefix: "25.1n" = 25.1 ns).
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <random>
 #include <vector>
@@ -31,7 +35,7 @@ struct Fixture {
   std::shared_ptr<const RobotModel> robot;
   std::unique_ptr<CollisionChecker> checker;
   std::unique_ptr<SphereChecker> scalar, avx2, avx512;
-  std::vector<JointVector> sets[3];  // free, colliding, random
+  std::vector<JointVector> sets[4];  // free, colliding, random, edges
 
   Fixture() {
     robot = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(defaultUrdfPath()));
@@ -51,6 +55,37 @@ struct Fixture {
       auto& set = checker->isValid(q) ? sets[0] : sets[1];
       if (set.size() < kSetSize) set.push_back(q);
     }
+    makeEdges(rng);
+  }
+
+  // sets[3]: kSetSize / 16 free motions, 16 states along each (see the top of the file).
+  void makeEdges(std::mt19937_64& rng) {
+    constexpr std::size_t kLanes = 16, kProbe = 64;
+    double extent = 0.0;  // OMPL's RealVectorStateSpace::getMaximumExtent: the diagonal of the bounds
+    for (const auto& joint : robot->joints()) extent += (joint.upper - joint.lower) * (joint.upper - joint.lower);
+    const double range = 0.2 * std::sqrt(extent);  // RRTConnect's default range
+    std::size_t next = 0;
+    while (sets[3].size() < kSetSize) {
+      const JointVector& a = sets[0][next++ % sets[0].size()];
+      JointVector dir{}, b{};
+      double norm = 0.0;
+      for (double& d : dir) norm += (d = std::normal_distribution<double>()(rng)) * d;
+      const double length = std::uniform_real_distribution<double>(0.0, range)(rng);
+      bool inside = true;
+      for (std::size_t j = 0; j < kDof; ++j) {
+        b[j] = a[j] + dir[j] / std::sqrt(norm) * length;
+        inside &= b[j] >= robot->joints()[j].lower && b[j] <= robot->joints()[j].upper;
+      }
+      const auto at = [&](double t) {
+        JointVector q{};
+        for (std::size_t j = 0; j < kDof; ++j) q[j] = a[j] + (b[j] - a[j]) * t;
+        return q;
+      };
+      bool free = inside;
+      for (std::size_t i = 0; free && i <= kProbe; ++i) free = checker->isValid(at(static_cast<double>(i) / kProbe));
+      if (!free) continue;
+      for (std::size_t i = 0; i < kLanes; ++i) sets[3].push_back(at((static_cast<double>(i) + 0.5) / kLanes));
+    }
   }
 };
 
@@ -59,7 +94,7 @@ const Fixture& fixture() {
   return f;
 }
 
-const char* const kSetNames[] = {"free", "colliding", "random"};
+const char* const kSetNames[] = {"free", "colliding", "random", "edges"};
 const char* const kKernelNames[] = {" scalar", " avx2", " avx512"};
 
 void perConfig(benchmark::State& state, std::size_t configs) {
@@ -170,11 +205,11 @@ void BM_FclIsValid(benchmark::State& state) {
   perConfig(state, n);
 }
 
-BENCHMARK(BM_SphereBatch)->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
+BENCHMARK(BM_SphereBatch)->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3}});
 BENCHMARK(BM_SphereSingle)->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
 BENCHMARK(BM_SphereFind)->ArgsProduct({{0, 1, 2}, {1, 2}});
 BENCHMARK(BM_SphereInflated)->Arg(0)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80);
-BENCHMARK(BM_FclIsValid)->DenseRange(0, 2);
+BENCHMARK(BM_FclIsValid)->DenseRange(0, 3);
 
 }  // namespace
 
