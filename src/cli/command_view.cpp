@@ -66,7 +66,8 @@ int runView(const std::vector<std::string>& args) {
   try {
     doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(solution_path, "", std::string("is not valid JSON: ") + e.what());
+    throw InputError(solution_path, "", std::string("is not valid JSON (view reads the solution.json that solve --out "
+                                                    "writes): ") + e.what());
   }
   if (!doc.is_object()) throw InputError(solution_path, "", "expected a JSON object (a solution document)");
   const std::string scenario_path =
