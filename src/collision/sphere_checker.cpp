@@ -8,6 +8,7 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -120,6 +121,10 @@ struct SphereModel {
   std::vector<SphereGroup> groups;
   std::vector<SphereObject> objects;
   std::vector<std::uint16_t> world;  // object indices, grouped by shape
+  // The shapes in the order their world tests run: the largest bounding sphere first. The long links (the upper
+  // arm's and the forearm's boxes) are what meets the wall and the shelf most, so a search that stops at its first
+  // contact stops sooner; a whole batch's answer does not depend on the order.
+  std::vector<std::uint8_t> world_order;
   std::vector<SelfPair> self;
   std::vector<std::shared_ptr<const checker_detail::JointAngleTable>> tables;  // what SelfPair::apart, run point into
   float inflation = 0.0f;  // SphereChecker::inflated's delta: the paddings are grown by it
@@ -587,6 +592,10 @@ SphereChecker::SphereChecker(const CollisionChecker& checker, Kernel kernel) : i
     m.shapes.push_back(s);
   }
   if (pair != c.world_pairs.size()) throw InputError("SphereChecker", "world pairs", "are not grouped by shape");
+  m.world_order.resize(m.shapes.size());
+  std::iota(m.world_order.begin(), m.world_order.end(), std::uint8_t{0});
+  std::stable_sort(m.world_order.begin(), m.world_order.end(),
+                   [&](std::uint8_t a, std::uint8_t b) { return m.shapes[a].bound > m.shapes[b].bound; });
   // The kernel stops at a shape's first clustered object its cluster rules out: those must come last.
   for (const SphereShape& s : m.shapes)
     for (std::uint32_t k = s.world_begin; k + 1 < s.world_end; ++k)

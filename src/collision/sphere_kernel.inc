@@ -250,8 +250,8 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
   // where the contact is shallow may still reach deep into another object.
   M sure = Ops::none();
   M& done = kCertain ? sure : hit;
-  // The shapes against the world.
-  for (std::size_t i = 0; i < m.shapes.size(); ++i) {
+  // The shapes against the world, in SphereModel::world_order.
+  for (const std::uint8_t i : m.world_order) {
     const SphereShape& s = m.shapes[i];
     if (s.world_begin == s.world_end) continue;
     const float gw = kGrown ? grow->shape[i] : 0.0f;
