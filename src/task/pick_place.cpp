@@ -1,8 +1,8 @@
 #include "puma_blocks/task/pick_place.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <deque>
 #include <map>
 #include <optional>
@@ -272,8 +272,10 @@ class GraspSearch {
     std::vector<std::pair<std::string, int>> sorted(hits.begin(), hits.end());
     std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
     std::string text;
-    for (const auto& [name, n] : sorted)
-      text += (text.empty() ? "" : ", ") + name + " in " + std::to_string(n) + (text.empty() ? n == 1 ? " pose" : " poses" : "");
+    for (const auto& [name, n] : sorted) {
+      const char* unit = !text.empty() ? "" : n == 1 ? " pose" : " poses";  // "poses" once, after the first count
+      text += (text.empty() ? "" : ", ") + name + " in " + std::to_string(n) + unit;
+    }
     return text;
   }
   const Rejections& rejections() const { return rejected_; }
