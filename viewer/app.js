@@ -291,6 +291,29 @@ function makeViewer(THREE, OrbitControls, data) {
 
 // ---- The side panel and the controls bar ----------------------------------------------------------
 
+// What a move's line under its title says: how long it took against its lower bound (the zoned one, which also
+// counts the straight tool lines), the clearance its transfers kept, the arms, and how each transfer's path was
+// made. A motion that did not succeed is named with its status, so a failed move shows where it stopped.
+const zonedBoundNote = 'The zoned lower bound: no trajectory through the same rests that keeps the straight tool lines at the '
+  + 'grasps and releases is faster (docs/output-formats.md).';
+
+function moveSummary(m) {
+  const motions = m.motions || [];
+  const parts = [];
+  if (Number.isFinite(m.duration_s) && m.duration_s > 0) {
+    parts.push(`${fmt(m.duration_s, 1)} s` + (Number.isFinite(m.zone_ratio) && m.zone_ratio > 0 ? ` (${fmt(m.zone_ratio)}× bound)` : ''));
+  }
+  const transfers = motions.filter((x) => String(x.kind).startsWith('transfer'));
+  const clearances = transfers.map((x) => x.min_clearance_m).filter(Number.isFinite);
+  if (clearances.length) parts.push(`clearance ${fmt(Math.min(...clearances) * 1000, 1)} mm`);
+  if (m.arms) parts.push(`arms ${m.arms.pick}/${m.arms.place}`);
+  const methods = transfers.map((x) => x.method).filter(Boolean);
+  if (methods.length) parts.push(`paths ${methods.join('/')}`);
+  const unfinished = motions.filter((x) => x.status && x.status !== 'exact' && x.status !== 'valid');
+  for (const x of unfinished) parts.push(`${x.kind} ${x.status}`);
+  return parts.join(' · ');
+}
+
 function makeUi(data, moves, blocks, start, end) {
   const { solution, scene } = data;
   const el = (tag, props = {}, ...children) => { const e = Object.assign(document.createElement(tag), props); e.append(...children); return e; };
@@ -305,8 +328,11 @@ function makeUi(data, moves, blocks, start, end) {
   if (solution.planner) facts.push(`planner ${solution.planner}`);
   if (solution.seed !== undefined) facts.push(`seed ${solution.seed}`);
   facts.push(`${moves.length} move${moves.length === 1 ? '' : 's'}`, `${fmt(end - start, 1)} s of motion`);
+  const zoneRatio = solution.trajectory && solution.trajectory.zone_ratio;
+  if (Number.isFinite(zoneRatio) && zoneRatio > 0) facts.push(`${fmt(zoneRatio)}× the zoned lower bound`);
   if (solution.timing && Number.isFinite(solution.timing.total_s)) facts.push(`solved in ${fmt(solution.timing.total_s, 3)} s`);
   meta.append(` ${facts.join(' · ')}`);
+  meta.title = zonedBoundNote;
 
   const failure = solution.failure;
   if (failure) {
@@ -319,12 +345,12 @@ function makeUi(data, moves, blocks, start, end) {
   const list = document.getElementById('moves');
   const items = moves.map((m, i) => {
     const onto = m.onto !== undefined ? m.onto : (m.to ? `(${m.to.map((x) => fmt(x)).join(', ')})` : '?');
-    const motions = (m.motions || []).map((x) => x.kind + (x.status && x.status !== 'exact' ? ` (${x.status})` : '')).join(' → ');
+    const motions = moveSummary(m);
     const li = el('li', {},
       el('span', { className: 'times', textContent: `${fmt(m.t_start, 1)}–${fmt(m.t_end, 1)} s` }),
       el('span', { className: 'swatch', style: `background:${css(colourOf.get(m.block) || [0.5, 0.5, 0.5])}` }),
       `${(Number.isInteger(m.index) ? m.index : i) + 1}. ${m.block} → ${onto}`);
-    if (motions) li.append(el('div', { className: 'motions', textContent: motions }));
+    if (motions) li.append(el('div', { className: 'motions', textContent: motions, title: zonedBoundNote }));
     if (failure && failure.move === (Number.isInteger(m.index) ? m.index : i)) li.classList.add('failed');
     li.addEventListener('click', () => handlers.seek(m.t_start));
     list.append(li);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -140,6 +141,7 @@ inline ViewerFixture makeViewerFixture(const RobotModel& model, const Scenario& 
     Pose offset;  // tool -> block
   };
   std::vector<Hold> holds;
+  nlohmann::json panel_lines = nlohmann::json::array();
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const Task& task = tasks[i];
     const std::size_t b = static_cast<std::size_t>(scenario.blockIndex(task.block));
@@ -150,10 +152,21 @@ inline ViewerFixture makeViewerFixture(const RobotModel& model, const Scenario& 
     const JointVector place = toolDownIk(model, scenario, task.to);
     nlohmann::json motions = nlohmann::json::array();
     const double t_start = points.back().first;
+    // The transfers' paths made three ways, each keeping its own clearance; the tool lines' status is "valid".
+    const char* const methods[] = {"direct", "via-point", "planner"};
+    int transfers = 0;
     const auto motion = [&](const char* kind, const JointVector& to, double duration) {
       const double t0 = points.back().first;
       const double t1 = segment(to, duration);
-      motions.push_back({{"kind", kind}, {"planner", "fixture"}, {"status", "exact"}, {"t_start", t0}, {"t_end", t1}});
+      const bool transfer = std::string(kind) == "transfer";
+      nlohmann::json m = {{"kind", kind}, {"planner", "fixture"}, {"status", transfer ? "exact" : "valid"},
+                          {"t_start", t0}, {"t_end", t1}};
+      if (transfer) {
+        m["method"] = methods[transfers % 3];
+        m["min_clearance_m"] = 0.0213 - 0.001 * static_cast<double>(i) + 0.004 * transfers;
+        ++transfers;
+      }
+      motions.push_back(m);
     };
     motion("transfer", above_pick, 1.5);
     motion("descend", pick, 0.5);
@@ -171,8 +184,17 @@ inline ViewerFixture makeViewerFixture(const RobotModel& model, const Scenario& 
     events.push_back({{"t", t_detach}, {"kind", "detach"}, {"block", task.block}, {"position", toJson(position[b])}});
     holds.push_back({task.block, t_attach, t_detach, offset});
     motion("lift", above_place, 0.5);
+    const double duration = 7.03 + 0.31 * static_cast<double>(i), zone_ratio = 1.234 + 0.052 * static_cast<double>(i);
     moves.push_back({{"index", i}, {"block", task.block}, {"from", toJson(from)}, {"to", toJson(task.to)},
-                     {"onto", task.onto}, {"t_start", t_start}, {"t_end", points.back().first}, {"motions", motions}});
+                     {"onto", task.onto}, {"t_start", t_start}, {"t_end", points.back().first},
+                     {"duration_s", duration}, {"zone_ratio", zone_ratio},
+                     {"arms", {{"pick", "right-up"}, {"place", "left-down"}}}, {"motions", motions}});
+    // The move's line in the panel: its time against its bound, its transfers' least clearance (the first's,
+    // 21.3 mm less a millimetre a move), its arms and how its paths were made; tool lines, being "valid", unnamed.
+    char line[200];
+    std::snprintf(line, sizeof line, "%.1f s (%.2f\u00d7 bound) \u00b7 clearance %.1f mm \u00b7 arms right-up/left-down "
+                  "\u00b7 paths direct/via-point/planner", duration, zone_ratio, (0.0213 - 0.001 * static_cast<double>(i)) * 1e3);
+    panel_lines.push_back(line);
   }
   segment(via, 1.5);
   segment(scenario.startConfiguration(), 1.5);
@@ -194,7 +216,7 @@ inline ViewerFixture makeViewerFixture(const RobotModel& model, const Scenario& 
       {"moves", moves},
       {"events", events},
       {"final", {{"blocks", final_blocks}}},
-      {"trajectory", {{"joint_names", joint_names}, {"points", trajectory_points}}},
+      {"trajectory", {{"joint_names", joint_names}, {"zone_ratio", 1.5678}, {"points", trajectory_points}}},
       {"timing", {{"total_s", 0.0}, {"planning_s", 0.0}}}};
 
   // Expected page state at sample times: mid-segment, at and just after an attach, during a hold, at a
@@ -230,7 +252,8 @@ inline ViewerFixture makeViewerFixture(const RobotModel& model, const Scenario& 
   }
   ViewerFixture fixture;
   fixture.solution_json = solution.dump(2);
-  fixture.expected = {{"start", 0.0}, {"end", end}, {"final", final_blocks}, {"samples", samples}};
+  fixture.expected = {{"start", 0.0}, {"end", end}, {"final", final_blocks}, {"samples", samples},
+                      {"panel", {{"meta", "1.57\u00d7 the zoned lower bound"}, {"moves", panel_lines}}}};
   return fixture;
 }
 

@@ -68,6 +68,18 @@ try {
     check(`t=${s.t}: the panel highlights the current move`, JSON.stringify(highlighted) === JSON.stringify(wantHighlighted));
   }
 
+  if (expected.panel) {
+    const panel = await page.evaluate(() => ({
+      meta: document.getElementById('meta').textContent,
+      moves: [...document.querySelectorAll('#moves li')].map((li) => (li.querySelector('.motions') || {}).textContent || ''),
+    }));
+    check('the header gives the motion against its lower bound', panel.meta.includes(expected.panel.meta), panel.meta);
+    const wrong = expected.panel.moves.map((want, i) => [i, want, panel.moves[i]]).filter(([, want, got]) => want !== got);
+    check('each move says its time against its bound, its clearance, arms and paths',
+          panel.moves.length === expected.panel.moves.length && wrong.length === 0,
+          wrong.map(([i, want, got]) => `move ${i + 1}: '${got}', expected '${want}'`).join(' | '));
+  }
+
   const atEnd = await page.evaluate(() => window.viewer.seek(Infinity));
   const dfinal = blocksDiff(atEnd.blocks, expected.final);
   check('seeking to the end shows every block at its final position', dfinal < 1e-6, `max |d| = ${dfinal}`);
