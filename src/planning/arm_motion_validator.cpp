@@ -193,10 +193,9 @@ bool ArmMotionValidator::intermediateStatesValid(const ob::State* s1, const ob::
   }
   if (lo <= n - 1) pending[count++] = Interval{lo, n - 1};
   if (spheres_ && n <= kMaxCoveredStates) return coverStretches(s1, s2, n, a, motion, pending.data(), count);
-  ob::State* probe = si_->allocState();
+  ScratchState probe(*si_);
   bool valid = true;
   for (std::size_t k = 0; valid && k < count; ++k) valid = bisectInterval(s1, s2, n, a, motion, pending[k], probe);
-  si_->freeState(probe);
   return valid;
 }
 
@@ -209,7 +208,7 @@ bool ArmMotionValidator::coverStretches(const ob::State* s1, const ob::State* s2
   // the next round or, below kGrownFrom states, to the bisection.
   constexpr std::size_t kBatch = 8;
   std::array<Interval, kMaxStretches> next;
-  ob::State* probe = si_->allocState();
+  ScratchState probe(*si_);
   const auto exactCollides = [this](const JointVector& q) { return !checker_->isValid(q); };
   std::uint64_t exact = 0, checked = 0, skipped = 0;
   bool valid = true;
@@ -248,7 +247,6 @@ bool ArmMotionValidator::coverStretches(const ob::State* s1, const ob::State* s2
     std::copy(next.begin(), next.begin() + static_cast<std::ptrdiff_t>(nexts), pending);
     count = nexts;
   }
-  si_->freeState(probe);
   raked_.fetch_add(checked, std::memory_order_relaxed);
   raked_exact_.fetch_add(exact, std::memory_order_relaxed);
   skipped_.fetch_add(skipped, std::memory_order_relaxed);
@@ -257,7 +255,7 @@ bool ArmMotionValidator::coverStretches(const ob::State* s1, const ob::State* s2
 
 bool ArmMotionValidator::bisectInterval(const ob::State* s1, const ob::State* s2, unsigned int n,
                                         const JointVector& a, const JointVector& motion, Interval start,
-                                        ob::State* probe) const {
+                                        ScratchState& probe) const {
   // Depth-first bisection. A bound at the middle state m of an interval holds on both sides of m (it depends on
   // |dq| only), so one query can clear the whole interval; `enough` tells the checker how much would, which lets
   // it skip the pairs that cannot matter. Each split adds at most one entry per level: 1 + log2(n) + 1 < 48.
@@ -296,7 +294,7 @@ bool ArmMotionValidator::bisectInterval(const ob::State* s1, const ob::State* s2
       continue;
     }
     if (k == 0) {
-      valid = validAt(s1, s2, static_cast<double>(m) / n, probe);
+      valid = validAt(s1, s2, static_cast<double>(m) / n, probe.get());
     } else {
       const unsigned int left = std::min(k, m - v.lo), right = std::min(k, v.hi - m);
       skipped_.fetch_add(left + right + 1, std::memory_order_relaxed);
@@ -344,10 +342,10 @@ bool ArmMotionValidator::screenPolyline(const JointVector* points, std::size_t c
   constexpr std::size_t kBatch = kMaxSearch;
   std::array<JointVector, kBatch> probes;
   std::size_t filled = 0;
-  ob::State* scratch = si_->allocState();
+  ScratchState scratch(*si_);
   const auto exactCollides = [&](const JointVector& q) {
-    fromJointVector(q, scratch);
-    return !si_->isValid(scratch);
+    fromJointVector(q, scratch.get());
+    return !si_->isValid(scratch.get());
   };
   std::uint64_t exact = 0;
   bool ok = true;
@@ -372,7 +370,6 @@ bool ArmMotionValidator::screenPolyline(const JointVector* points, std::size_t c
     }
   }
   if (ok && filled > 0) flush();
-  si_->freeState(scratch);
   return ok;
 }
 

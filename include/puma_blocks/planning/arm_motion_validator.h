@@ -92,6 +92,25 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   struct Interval {
     unsigned int lo, hi;
   };
+  // A state of the space, allocated when first asked for: on the sphere path the stretches and the bisection
+  // seldom need one, and allocating and freeing one a motion cost 1.3 % of an across-the-wall RRTConnect plan.
+  class ScratchState {
+   public:
+    explicit ScratchState(const ompl::base::SpaceInformation& si) : si_(si) {}
+    ~ScratchState() {
+      if (state_) si_.freeState(state_);
+    }
+    ScratchState(const ScratchState&) = delete;
+    ScratchState& operator=(const ScratchState&) = delete;
+    ompl::base::State* get() {
+      if (!state_) state_ = si_.allocState();
+      return state_;
+    }
+
+   private:
+    const ompl::base::SpaceInformation& si_;
+    ompl::base::State* state_ = nullptr;
+  };
   // Whether states 1 .. n-1 of s1 -> s2 are all valid: with the sphere model, stretches proven free by the model
   // grown over them (coverStretches); the rest by conservative advancement in bisection order (bisectInterval).
   // With `with_first`, s1 was left unchecked (ArmValidityChecker::Deferral) and took the place of the probe at
@@ -108,7 +127,7 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
   // the sphere model, the states about a bound that allows next to no skip are checked in one sphere search.
   // `probe` is scratch.
   bool bisectInterval(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int n, const JointVector& a,
-                      const JointVector& motion, Interval start, ompl::base::State* probe) const;
+                      const JointVector& motion, Interval start, ScratchState& probe) const;
   // Motions of at most this many states are covered by stretches (coverStretches): a round then holds at most
   // kMaxStretches intervals (each of at least kGrownFrom states; 8 at first). kGrownFrom measured on the
   // across-the-wall query (bench_planning, spheres, 200 plans, callgrind), when motions of up to 256 states were
