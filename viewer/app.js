@@ -291,12 +291,13 @@ function makeViewer(THREE, OrbitControls, data) {
 
 // ---- The side panel and the controls bar ----------------------------------------------------------
 
-// What a move's line under its title says: how long it took against its lower bound (the zoned one, which also
-// counts the straight tool lines), the clearance its transfers kept, the arms, and how each transfer's path was
-// made. A motion that did not succeed is named with its status, so a failed move shows where it stopped.
+// The tooltip of the ratios the panel shows.
 const zonedBoundNote = 'The zoned lower bound: no trajectory through the same rests that keeps the straight tool lines at the '
   + 'grasps and releases is faster (docs/output-formats.md).';
 
+// What a move's line under its title says: how long it took against its lower bound (the zoned one, which also
+// counts the straight tool lines), the clearance its transfers kept, the arms, and how each transfer's path was
+// made. A motion that did not succeed is named with its status, so a failed move shows where it stopped.
 function moveSummary(m) {
   const motions = m.motions || [];
   const parts = [];
