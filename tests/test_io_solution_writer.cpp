@@ -92,7 +92,6 @@ TEST_F(SolutionWriter, AFileThatCannotBeWrittenIsAnErrorNamingItAndLeavesNoTempo
   }
 }
 
-
 // Every key path in `json`: "a.b" for a field b of object a, "a[]" for the elements of array a (all of them, so
 // that a key only some elements have counts); arrays of numbers are leaves.
 void collectKeys(const nlohmann::json& json, const std::string& path, std::set<std::string>& keys) {

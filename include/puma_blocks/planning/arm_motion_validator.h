@@ -93,7 +93,7 @@ class ArmMotionValidator : public ompl::base::MotionValidator {
     unsigned int lo, hi;
   };
   // A state of the space, allocated when first asked for: on the sphere path the stretches and the bisection
-  // seldom need one, and allocating and freeing one a motion cost 1.3 % of an across-the-wall RRTConnect plan.
+  // seldom need one, and allocating and freeing one a motion cost 0.6 % of an across-the-wall RRTConnect plan.
   class ScratchState {
    public:
     explicit ScratchState(const ompl::base::SpaceInformation& si) : si_(si) {}
