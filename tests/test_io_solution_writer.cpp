@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -14,8 +13,8 @@
 
 #include "puma_blocks/common/input_error.h"
 #include "puma_blocks/io/solution_writer.h"
+#include "output_reference.h"
 #include "scratch_dir.h"
-#include "test_scenario_support.h"
 #include "test_task_support.h"
 
 namespace puma_blocks {
@@ -92,38 +91,6 @@ TEST_F(SolutionWriter, AFileThatCannotBeWrittenIsAnErrorNamingItAndLeavesNoTempo
   }
 }
 
-// Every key path in `json`: "a.b" for a field b of object a, "a[]" for the elements of array a (all of them, so
-// that a key only some elements have counts); arrays of numbers are leaves.
-void collectKeys(const nlohmann::json& json, const std::string& path, std::set<std::string>& keys) {
-  if (json.is_object()) {
-    for (const auto& [key, value] : json.items()) {
-      const std::string child = path.empty() ? key : path + "." + key;
-      keys.insert(child);
-      collectKeys(value, child, keys);
-    }
-  } else if (json.is_array()) {
-    for (const nlohmann::json& element : json)
-      if (element.is_object()) collectKeys(element, path + "[]", keys);
-  }
-}
-
-// The keys the reference documents: the first cell of its table rows, written as code.
-std::set<std::string> documentedKeys(const std::string& markdown) {
-  std::set<std::string> keys;
-  const std::regex row(R"(^\| `([a-z_0-9.\[\]]+)` \|)");
-  std::istringstream lines(markdown);
-  std::smatch match;
-  for (std::string line; std::getline(lines, line);)
-    if (std::regex_search(line, match, row)) keys.insert(match[1]);
-  return keys;
-}
-
-std::string listed(const std::set<std::string>& keys) {
-  std::string text;
-  for (const std::string& k : keys) text += " " + k;
-  return text;
-}
-
 TEST_F(SolutionWriter, TheOutputReferenceNamesEveryKeyItWritesAndNoOther) {
   // The solved seed scene, then the same result with every optional part the writer has: a recovery's tries, the
   // seed rule, roomy spots, the polish, the arm search, a motion's message, and a failure.
@@ -145,18 +112,12 @@ TEST_F(SolutionWriter, TheOutputReferenceNamesEveryKeyItWritesAndNoOther) {
   std::set<std::string> written;
   for (const TaskResult* r : {result_, &full, &failed}) {
     const nlohmann::json json = nlohmann::json::parse(solutionJson(*fixture_->robot, fixture_->scenario, options, *r));
-    collectKeys(json, "", written);
+    test::collectKeys(json, "", written);
   }
-  const std::set<std::string> documented =
-      documentedKeys(readAll(std::filesystem::path(test::sourceDir()) / "docs" / "output-formats.md"));
+  const std::set<std::string> documented = test::documentedKeys(test::outputReference(), "## `solution.json`");
   ASSERT_GT(documented.size(), 50u) << "the reference's tables were not read";
-  std::set<std::string> undocumented, unwritten;
-  for (const std::string& k : written)
-    if (!documented.count(k)) undocumented.insert(k);
-  for (const std::string& k : documented)
-    if (!written.count(k)) unwritten.insert(k);
-  EXPECT_TRUE(undocumented.empty()) << "written but not in docs/output-formats.md:" << listed(undocumented);
-  EXPECT_TRUE(unwritten.empty()) << "in docs/output-formats.md but never written:" << listed(unwritten);
+  EXPECT_EQ(test::missingFrom(written, documented), "") << "written but not in docs/output-formats.md";
+  EXPECT_EQ(test::missingFrom(documented, written), "") << "in docs/output-formats.md but never written";
 }
 
 }  // namespace
