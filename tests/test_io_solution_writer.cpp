@@ -38,10 +38,11 @@ class SolutionWriter : public ::testing::Test {
     delete result_;
     delete fixture_;
   }
-  static void write(const std::filesystem::path& dir, unsigned threads) {
+  static void write(const std::filesystem::path& dir, unsigned threads, const TaskResult* result = nullptr,
+                    std::string* json = nullptr) {
     TaskOptions options = fixture_->options;
     options.threads = threads;
-    writeSolution(dir.string(), *fixture_->robot, fixture_->scenario, options, *result_);
+    writeSolution(dir.string(), *fixture_->robot, fixture_->scenario, options, result ? *result : *result_, json);
   }
   static test::Fixture* fixture_;
   static TaskResult* result_;
@@ -54,12 +55,28 @@ TEST_F(SolutionWriter, WritesTheTextsOfSolutionJsonAndTrajectoryCsvOnAnyThreads)
   const std::string json = solutionJson(*fixture_->robot, fixture_->scenario, fixture_->options, *result_);
   const std::string csv = trajectoryCsv(*result_);
   ASSERT_GT(csv.size(), 10000u);
-  for (const unsigned threads : {1u, 2u, 0u}) {
+  // The texts are built in pieces, a number that depends on the threads (three: uneven pieces).
+  for (const unsigned threads : {1u, 2u, 3u, 0u}) {
     const std::filesystem::path dir = scratch_.fresh("out" + std::to_string(threads), false);
-    write(dir, threads);
+    std::string returned;
+    write(dir, threads, nullptr, &returned);
     EXPECT_EQ(readAll(dir / "solution.json"), json) << threads << " threads";
     EXPECT_EQ(readAll(dir / "trajectory.csv"), csv) << threads << " threads";
+    EXPECT_EQ(returned, json) << threads << " threads";
     EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 2);
+  }
+}
+
+TEST_F(SolutionWriter, FewerPointsThanPiecesAreWrittenWhole) {
+  for (const std::size_t points : {0u, 1u, 3u}) {
+    TaskResult shortened = *result_;
+    shortened.trajectory.points.resize(points);
+    const std::filesystem::path dir = scratch_.fresh("short" + std::to_string(points), false);
+    write(dir, 4, &shortened);
+    const std::string json = readAll(dir / "solution.json");
+    EXPECT_EQ(json, solutionJson(*fixture_->robot, fixture_->scenario, fixture_->options, shortened)) << points;
+    EXPECT_EQ(nlohmann::json::parse(json)["trajectory"]["points"].size(), points);
+    EXPECT_EQ(readAll(dir / "trajectory.csv"), trajectoryCsv(shortened)) << points;
   }
 }
 

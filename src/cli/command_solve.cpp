@@ -275,7 +275,7 @@ int runSolve(const std::vector<std::string>& args) {
   printSummary(result, task);
   std::string solution_json;  // made once for both outputs
   if (!out.empty()) {
-    solution_json = writeSolution(out, *scene.robot, scene.scenario, task, result);
+    writeSolution(out, *scene.robot, scene.scenario, task, result, vm.count("html") ? &solution_json : nullptr);
     std::printf("wrote %s/solution.json and %s/trajectory.csv\n", out.c_str(), out.c_str());
   }
   if (vm.count("html")) {

@@ -1,10 +1,13 @@
 #include "puma_blocks/io/atomic_file.h"
 
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -18,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool writeAll(int fd, const std::string& content) {
+bool writeAll(int fd, std::string_view content) {
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {
@@ -33,15 +36,16 @@ bool writeAll(int fd, const std::string& content) {
   return true;
 }
 
-}  // namespace
-
-void writeFileAtomically(const std::string& path, const std::string& content) {
+template <typename Pieces>
+void writePiecesAtomically(const std::string& path, const Pieces& pieces) {
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) throw InputError(path, "", std::string("cannot be written: ") + std::strerror(errno));
-  const bool ok = writeAll(fd, content) && ::fsync(fd) == 0;
+  bool ok = true;
+  for (std::string_view piece : pieces) ok = ok && writeAll(fd, piece);
+  ok = ok && ::fsync(fd) == 0;
   const int saved = errno;
   ::close(fd);
   if (!ok || ::rename(tmpl.c_str(), path.c_str()) != 0) {
@@ -50,6 +54,16 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
     throw InputError(path, "", std::string("cannot be written: ") + std::strerror(err));
   }
   ::chmod(path.c_str(), 0644);
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  writePiecesAtomically(path, std::array<std::string_view, 1>{content});
+}
+
+void writeFileAtomically(const std::string& path, const std::vector<std::string>& pieces) {
+  writePiecesAtomically(path, pieces);
 }
 
 void ensureWritableDirectory(const std::string& dir) {

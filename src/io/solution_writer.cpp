@@ -1,5 +1,6 @@
 #include "puma_blocks/io/solution_writer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <exception>
@@ -7,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -87,14 +89,12 @@ void appendNumber(std::string& out, double v) {
   out.append(text, written.ptr);
 }
 
-// [{"t": t, "q": [q1, ..., q6], "qd": [...], "qdd": [...]}, ...]. Thousands of points: built as nlohmann::json
+// {"t": t, "q": [q1, ..., q6], "qd": [...], "qdd": [...]} for points [begin, end), each after a comma but the
+// first of all, so that consecutive ranges join into the array's text. Thousands of points: built as nlohmann::json
 // objects (an allocation per node) and dumped they took ten times as long as written as text here.
-// Appended to the text before it, reserved once: a second string of a megabyte, copied in, cost as much again
-// in page faults as the formatting.
-void appendPointsJson(std::string& out, const TaskResult& r) {
-  out.reserve(out.size() + r.trajectory.points.size() * 400 + 8);
-  out += "[";
-  for (std::size_t i = 0; i < r.trajectory.points.size(); ++i) {
+void appendPointsJson(std::string& out, const TaskResult& r, std::size_t begin, std::size_t end) {
+  out.reserve(out.size() + (end - begin) * 400 + 8);
+  for (std::size_t i = begin; i < end; ++i) {
     const TrajectoryPoint& p = r.trajectory.points[i];
     out += i ? ",{\"t\":" : "{\"t\":";
     appendNumber(out, p.t);
@@ -111,13 +111,50 @@ void appendPointsJson(std::string& out, const TaskResult& r) {
     vector(",\"qdd\":[", p.qdd);
     out += '}';
   }
-  out += "]";
+}
+
+constexpr const char* kSolutionJsonTail = "]}}\n";  // closes the points, the trajectory and the document
+
+constexpr const char* kCsvHeader = "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd1,qdd2,qdd3,qdd4,qdd5,qdd6\n";
+
+// trajectory.csv's rows for points [begin, end).
+void appendCsvRows(std::string& out, const TaskResult& r, std::size_t begin, std::size_t end) {
+  // What "%.6f,%.12f,...\n" prints (exact, like printf), several times faster than printf or to_chars.
+  out.reserve(out.size() + (end - begin) * 320);
+  constexpr std::size_t kColumns = 1 + 3 * kDof;
+  char row[kColumns * (detail::kFixedTextMax + 1)];
+  for (std::size_t i = begin; i < end; ++i) {
+    const TrajectoryPoint& p = r.trajectory.points[i];
+    char* text = row;
+    const auto write = [&text](double v, int precision) {
+      if (std::abs(v) < 5e-13) v = 0.0;  // no "-0.000000000000" for a joint at rest
+      text = detail::writeFixed(text, v, precision);
+    };
+    write(p.t, 6);
+    for (const JointVector* v : {&p.q, &p.qd, &p.qdd})
+      for (std::size_t j = 0; j < kDof; ++j) {
+        *text++ = ',';
+        write((*v)[j], 12);
+      }
+    *text++ = '\n';
+    out.append(row, text);
+  }
+}
+
+// Point ranges [bounds[k], bounds[k + 1]) of about equal size, `pieces` of them.
+std::vector<std::size_t> splitPoints(std::size_t points, std::size_t pieces) {
+  std::vector<std::size_t> bounds(pieces + 1);
+  for (std::size_t k = 0; k <= pieces; ++k) bounds[k] = points * k / pieces;
+  return bounds;
 }
 
 }  // namespace
 
-std::string solutionJson(const RobotModel& robot, const Scenario& scenario, const TaskOptions& options,
-                         const TaskResult& r) {
+namespace {
+
+// solution.json up to and including the "[" that opens the trajectory's points.
+std::string solutionJsonHead(const RobotModel& robot, const Scenario& scenario, const TaskOptions& options,
+                             const TaskResult& r) {
   Json j;
   j["status"] = r.solved ? "solved" : "failed";
   j["scenario"] = scenario.name;
@@ -179,58 +216,64 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
   if (text.size() < empty_points_end.size() ||
       text.compare(text.size() - empty_points_end.size(), empty_points_end.size(), empty_points_end) != 0)
     throw std::logic_error("solutionJson: the trajectory's points are not where they were put");
-  text.resize(text.size() - 4);  // drop "[]}}"
-  appendPointsJson(text, r);
-  text += "}}\n";
+  text.resize(text.size() - 3);  // drop "]}}"
   return text;
 }
 
+}  // namespace
+
+std::string solutionJson(const RobotModel& robot, const Scenario& scenario, const TaskOptions& options,
+                         const TaskResult& r) {
+  std::string text = solutionJsonHead(robot, scenario, options, r);
+  appendPointsJson(text, r, 0, r.trajectory.points.size());
+  return text += kSolutionJsonTail;
+}
+
 std::string trajectoryCsv(const TaskResult& r) {
-  // What "%.6f,%.12f,...\n" prints (exact, like printf), several times faster than printf or to_chars.
-  std::string out = "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd1,qdd2,qdd3,qdd4,qdd5,qdd6\n";
-  out.reserve(out.size() + r.trajectory.points.size() * 320);
-  constexpr std::size_t kColumns = 1 + 3 * kDof;
-  char row[kColumns * (detail::kFixedTextMax + 1)];
-  for (const TrajectoryPoint& p : r.trajectory.points) {
-    char* end = row;
-    const auto write = [&end](double v, int precision) {
-      if (std::abs(v) < 5e-13) v = 0.0;  // no "-0.000000000000" for a joint at rest
-      end = detail::writeFixed(end, v, precision);
-    };
-    write(p.t, 6);
-    for (const JointVector* v : {&p.q, &p.qd, &p.qdd})
-      for (std::size_t j = 0; j < kDof; ++j) {
-        *end++ = ',';
-        write((*v)[j], 12);
-      }
-    *end++ = '\n';
-    out.append(row, end);
-  }
+  std::string out = kCsvHeader;
+  appendCsvRows(out, r, 0, r.trajectory.points.size());
   return out;
 }
 
-std::string writeSolution(const std::string& dir, const RobotModel& robot, const Scenario& scenario,
-                   const TaskOptions& options, const TaskResult& result) {
+void writeSolution(const std::string& dir, const RobotModel& robot, const Scenario& scenario,
+                   const TaskOptions& options, const TaskResult& result, std::string* solution_json) {
   ensureWritableDirectory(dir);
-  // Both texts are built before anything is written, so a failure leaves neither file half done. The two
-  // texts, then the two files (each write waits on its fsync), are made side by side: on seed-5 building took
-  // 6 and 3 ms, writing 3 and 3 ms.
-  std::string texts[2];
-  parallelFor(2, options.threads, [&](std::size_t i) {
-    texts[i] = i == 0 ? solutionJson(robot, scenario, options, result) : trajectoryCsv(result);
+  // Both texts are built whole before anything is written, so a failure leaves neither file half done. They are
+  // built in pieces, shared out among the threads, and each file is written from its pieces in order: on seed-5
+  // with two threads this took 2.9 to 3.7 ms against 3.4 to 5.0 ms with the JSON on one thread and the CSV on
+  // the other. The two files are then written side by side (3 to 4 ms, each write waiting on its fsync).
+  const std::size_t threads = std::max(1u, options.threads == 0 ? defaultThreads() : options.threads);
+  const std::size_t n = result.trajectory.points.size();
+  // A JSON point takes about three times as long to write as a CSV row: twice the pieces, of equal work.
+  const std::vector<std::size_t> json_at = splitPoints(n, 2 * threads), csv_at = splitPoints(n, threads);
+  const std::size_t json_pieces = json_at.size() - 1, csv_pieces = csv_at.size() - 1;
+  std::vector<std::string> json(json_pieces + 2), csv(csv_pieces);
+  json.back() = kSolutionJsonTail;
+  csv.front() = kCsvHeader;
+  // The points first, the head (a tenth of the JSON's work) last, to fill a thread's idle end.
+  parallelFor(json_pieces + csv_pieces + 1, options.threads, [&](std::size_t i) {
+    if (i < json_pieces)
+      appendPointsJson(json[i + 1], result, json_at[i], json_at[i + 1]);
+    else if (i < json_pieces + csv_pieces)
+      appendCsvRows(csv[i - json_pieces], result, csv_at[i - json_pieces], csv_at[i - json_pieces + 1]);
+    else
+      json.front() = solutionJsonHead(robot, scenario, options, result);
   });
   // Should both writes fail, the error reported is the JSON's, whichever thread failed first.
   std::exception_ptr failed[2];
   parallelFor(2, options.threads, [&](std::size_t i) {
     try {
-      writeFileAtomically(dir + (i == 0 ? "/solution.json" : "/trajectory.csv"), texts[i]);
+      writeFileAtomically(dir + (i == 0 ? "/solution.json" : "/trajectory.csv"), i == 0 ? json : csv);
     } catch (...) {
       failed[i] = std::current_exception();
     }
   });
   for (const std::exception_ptr& e : failed)
     if (e) std::rethrow_exception(e);
-  return std::move(texts[0]);
+  if (solution_json) {
+    solution_json->clear();
+    for (const std::string& piece : json) *solution_json += piece;
+  }
 }
 
 }  // namespace puma_blocks

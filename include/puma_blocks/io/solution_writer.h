@@ -19,8 +19,10 @@ std::string solutionJson(const RobotModel& robot, const Scenario& scenario, cons
 std::string trajectoryCsv(const TaskResult& result);
 
 /// \brief Writes DIR/solution.json and DIR/trajectory.csv atomically (creating DIR). \throws InputError when
-/// DIR cannot be created or written; nothing partial is left. \returns solution.json's text (for the viewer).
-std::string writeSolution(const std::string& dir, const RobotModel& robot, const Scenario& scenario,
-                   const TaskOptions& options, const TaskResult& result);
+/// DIR cannot be created or written; nothing partial is left. The texts are solutionJson's and trajectoryCsv's,
+/// built in pieces on `options.threads` threads. solution.json's text is also put in `solution_json` when given
+/// (for the viewer).
+void writeSolution(const std::string& dir, const RobotModel& robot, const Scenario& scenario,
+                   const TaskOptions& options, const TaskResult& result, std::string* solution_json = nullptr);
 
 }  // namespace puma_blocks
