@@ -283,6 +283,22 @@ TEST(BlendRepair, ABlendThatClipsTheWallIsCaughtAndRoundedLess) {
   EXPECT_GT(repaired.reduced, 0);
   // An independent look: every state of the executed path, 0.5 mm of joint motion apart, is free.
   for (const JointVector& q : samplePath(repaired.trajectory, 0.0005)) ASSERT_TRUE(checker->isValid(q));
+
+  // Handed each round unsampled, a check that samples what it looks at itself repairs the same corners into the
+  // same trajectory, sampled whole once at the end.
+  auto unsampled_collisions = [&](const Trajectory& t, const std::vector<int>& changed) {
+    EXPECT_TRUE(t.points.empty());
+    return collisions(sampleWindow(t, timing.dt, 0.0, t.path->duration()), changed);
+  };
+  std::vector<PathSegment> lazily = polylineSegments(path.waypoints);
+  const BlendRepair lazy = timeWithBlendRepair(lazily, limits, timing, unsampled_collisions, 64, nullptr, true);
+  EXPECT_EQ(lazy.reduced, repaired.reduced);
+  EXPECT_EQ(lazy.rounds, repaired.rounds);
+  ASSERT_EQ(lazy.trajectory.points.size(), repaired.trajectory.points.size());
+  for (std::size_t i = 0; i < lazy.trajectory.points.size(); ++i) {
+    ASSERT_EQ(lazy.trajectory.points[i].t, repaired.trajectory.points[i].t) << i;
+    ASSERT_EQ(lazy.trajectory.points[i].q, repaired.trajectory.points[i].q) << i;
+  }
 }
 
 }  // namespace

@@ -2,13 +2,16 @@
 // each motion in one blended run is judged as a state-by-state check of the whole timed trajectory judges it,
 // a motion not in one run is left to the caller, and the results do not depend on when or where they were made.
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "puma_blocks/common/joint_distance.h"
 #include "puma_blocks/task/background_timing.h"
+#include "puma_blocks/task/motion_measures.h"
 #include "puma_blocks/task/run_recheck.h"
 #include "puma_blocks/task/task_solver.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
@@ -61,6 +64,22 @@ RecheckOptions recheckOptions() {
   RecheckOptions o;
   o.acceleration = pumaLimits().accelerationLimits();
   return o;
+}
+
+MeasureSpec measureSpec(const std::shared_ptr<const CollisionChecker>& scene) {
+  MeasureSpec spec;
+  spec.robot = test::puma();
+  spec.scene = scene;
+  return spec;
+}
+
+// Measures are compared to the bit: where they are made must not change what is reported.
+void expectSameMeasures(const std::optional<MotionMeasures>& got, const std::optional<MotionMeasures>& want) {
+  ASSERT_EQ(got.has_value(), want.has_value());
+  if (!got) return;
+  EXPECT_EQ(got->joint_length, want->joint_length);
+  EXPECT_EQ(got->tool_length, want->tool_length);
+  EXPECT_EQ(got->min_clearance, want->min_clearance);
 }
 
 void expectSameResult(const std::optional<RecheckResult>& got, const std::optional<RecheckResult>& want) {
@@ -120,8 +139,8 @@ TEST(RunRecheck, FindsTheSameMotionByMotionAsAtTheEnd) {
   std::size_t from = 0;
   for (const std::vector<PathSegment>& motion : fourMotions()) {
     all.insert(all.end(), motion.begin(), motion.end());
-    at_end.add(motion.size(), checker);
-    as_they_come.add(motion.size(), checker);
+    at_end.add(motion.size(), checker, measureSpec(checker));
+    as_they_come.add(motion.size(), checker, measureSpec(checker));
     from = timings_coming.prepare(all, from, limits, blended());
     as_they_come.check(timings_coming, from);
   }
@@ -130,6 +149,52 @@ TEST(RunRecheck, FindsTheSameMotionByMotionAsAtTheEnd) {
   for (std::size_t i = 0; i < at_end.results().size(); ++i) {
     SCOPED_TRACE(i);
     expectSameResult(as_they_come.results()[i], at_end.results()[i]);
+    expectSameMeasures(as_they_come.measures()[i], at_end.measures()[i]);
+  }
+  EXPECT_FALSE(at_end.measures()[2].has_value()) << "a function segment is in no run";
+  EXPECT_GT(at_end.measures()[1]->joint_length, 0.5);
+}
+
+// The first run starts the trajectory, so on it alone a motion has the samples and the time it has on the whole
+// trajectory: measured on either, its lengths and clearance are the same to the bit; and they are what a fine walk
+// along the motion gives (lengths to 0.1 %, the clearance no less than the least over every sample).
+TEST(RunRecheck, MeasuresAMotionOnItsRunAsOnTheWholeTrajectory) {
+  const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
+  const KinematicLimits limits = pumaLimits();
+  std::vector<PathSegment> all;
+  RunRecheck runs(recheckOptions(), blended().dt);
+  std::vector<std::pair<std::size_t, std::size_t>> ranges;  // each motion's segments [first, end)
+  for (const std::vector<PathSegment>& motion : fourMotions()) {
+    ranges.emplace_back(all.size(), all.size() + motion.size());
+    all.insert(all.end(), motion.begin(), motion.end());
+    runs.add(motion.size(), nullptr, measureSpec(checker));
+  }
+  SpanTimings timings;
+  runs.check(timings, timings.prepare(all, 0, limits, blended()));
+  const Trajectory whole = timeParameterize(all, limits, blended());
+  const auto time = [&](std::size_t segment) { return whole.segment_times[segment]; };
+  // The first two motions share the first run and split their blend arc in the middle.
+  const double split = 0.5 * (time(ranges[0].second - 1).t1 + time(ranges[1].first).t0);
+  const MotionMeasures first = measureMotion(measureSpec(checker), whole, 0.0, split, time(ranges[0].first).t0,
+                                             time(ranges[0].second - 1).t1);
+  const MotionMeasures second = measureMotion(measureSpec(checker), whole, split, time(ranges[1].second - 1).t1,
+                                              time(ranges[1].first).t0, time(ranges[1].second - 1).t1);
+  expectSameMeasures(runs.measures()[0], first);
+  expectSameMeasures(runs.measures()[1], second);
+
+  // Lengths against a walk at a tenth of the step, the clearance against every sample's.
+  for (std::size_t i : {0u, 1u}) {
+    SCOPED_TRACE(i);
+    const double t0 = i == 0 ? 0.0 : split, t1 = i == 0 ? split : time(ranges[1].second - 1).t1;
+    double joints = 0.0, least = std::numeric_limits<double>::infinity();
+    constexpr int kSteps = 4000;
+    for (int k = 1; k <= kSteps; ++k)
+      joints += jointDistance(whole.at(t0 + (t1 - t0) * (k - 1) / kSteps).q, whole.at(t0 + (t1 - t0) * k / kSteps).q);
+    for (const TrajectoryPoint& p : whole.points)
+      if (p.t >= time(ranges[i].first).t0 && p.t <= time(ranges[i].second - 1).t1)
+        least = std::min(least, checker->clearance(p.q, std::numeric_limits<double>::infinity()));
+    EXPECT_NEAR(runs.measures()[i]->joint_length, joints, 1e-3 * joints);
+    EXPECT_GE(runs.measures()[i]->min_clearance, least);
   }
 }
 
@@ -140,19 +205,25 @@ TEST(Concurrency, BackgroundTimingRechecksEachMotionAsRunRecheckDoes) {
   RunRecheck here(recheckOptions(), blended().dt);
   for (const std::vector<PathSegment>& motion : fourMotions()) {
     all.insert(all.end(), motion.begin(), motion.end());
-    here.add(motion.size(), checker);
+    here.add(motion.size(), checker, measureSpec(checker));
   }
   SpanTimings timings;
   here.check(timings, timings.prepare(all, 0, limits, blended()));
   for (int repeat = 0; repeat < 10; ++repeat) {
     BackgroundTiming background(limits, blended(), recheckOptions());
-    for (const std::vector<PathSegment>& motion : fourMotions()) background.add(motion, checker);
+    for (const std::vector<PathSegment>& motion : fourMotions()) background.add(motion, checker, measureSpec(checker));
     ASSERT_NE(background.finish(), nullptr);
     const std::vector<std::optional<RecheckResult>> checks = background.checks();
     ASSERT_EQ(checks.size(), here.results().size());
     for (std::size_t i = 0; i < checks.size(); ++i) {
       SCOPED_TRACE(i);
       expectSameResult(checks[i], here.results()[i]);
+    }
+    const std::vector<std::optional<MotionMeasures>> measures = background.measures();
+    ASSERT_EQ(measures.size(), here.measures().size());
+    for (std::size_t i = 0; i < measures.size(); ++i) {
+      SCOPED_TRACE(i);
+      expectSameMeasures(measures[i], here.measures()[i]);
     }
   }
 }
@@ -178,6 +249,16 @@ TEST(RunRecheck, TheBlendRepairFromTheRunsCollisionsIsTheWholeTrajectorys) {
     for (std::size_t i = 0; i < whole.trajectory.points.size(); ++i)
       ASSERT_EQ(ahead.trajectory.points[i].q, whole.trajectory.points[i].q) << "sample " << i;
     EXPECT_EQ(ahead.min_clearance, whole.min_clearance);
+    // Every motion's lengths and clearance, measured on the runs ahead or at the end, alike to the bit.
+    ASSERT_EQ(ahead.moves.size(), whole.moves.size());
+    for (std::size_t m = 0; m < whole.moves.size(); ++m)
+      for (std::size_t k = 0; k < whole.moves[m].motions.size(); ++k) {
+        SCOPED_TRACE(testing::Message() << "move " << m << " motion " << k);
+        const MotionRecord &a = ahead.moves[m].motions[k], &w = whole.moves[m].motions[k];
+        EXPECT_EQ(a.joint_length, w.joint_length);
+        EXPECT_EQ(a.tool_length, w.tool_length);
+        EXPECT_EQ(a.min_clearance, w.min_clearance);
+      }
     // Most of the checking was done on the runs, and less of it in all.
     EXPECT_LT(ahead.recheck_bounds, whole.recheck_bounds);
   }

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "puma_blocks/common/input_error.h"
+#include "puma_blocks/task/trajectory_recheck.h"
 #include "puma_blocks/trajectory/limit_check.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
 #include "trajectory_test_support.h"
@@ -175,6 +176,67 @@ TEST(TimeParameterize, SamplesAtTheFixedPeriodPlusSpanBoundaries) {
   for (std::size_t k = 1; k < trajectory.points.size(); ++k) {
     EXPECT_GT(trajectory.points[k].t - trajectory.points[k - 1].t, 1e-3 * options.dt * 0.999);
     EXPECT_LE(trajectory.points[k].t - trajectory.points[k - 1].t, options.dt + 1e-12);
+  }
+}
+
+// A window of the samples (blend repair's checks sample only the motions they check) holds the very samples the
+// whole sampling has there, and covers [t0, t1] as the whole does; a trajectory timed unsampled and sampled whole
+// afterwards is the sampled one. Span boundaries are put on and just beside grid instants (within the merge's gap of
+// dt / 1000 and just outside it), where the merge drops or keeps a grid instant.
+TEST(TimeParameterize, AWindowOfTheSamplesIsTheWholeSamplingsThere) {
+  const KinematicLimits limits = pumaLimits();
+  const std::vector<PathSegment> segments = polylineSegments(
+      {{0, 0, 0, 0, 0, 0}, {0.3, 0.2, -0.1, 0, 0, 0}, {0.3, 0.6, -0.4, 0.2, 0, 0}, {-0.2, 0.4, 0, 0.2, 0.5, 0}});
+  TimingOptions options;
+  options.dt = 0.02;
+  options.blend = true;
+  options.max_deviation = 0.1;
+  SpanTimings reuse;
+  Trajectory unsampled = timeParameterize(segments, limits, options, reuse, /*sample=*/false);
+  ASSERT_TRUE(unsampled.points.empty());
+  const Trajectory whole = timeParameterize(segments, limits, options);
+  Trajectory later = unsampled;
+  sampleWhole(later, options.dt);
+  ASSERT_EQ(later.points.size(), whole.points.size());
+  for (std::size_t i = 0; i < whole.points.size(); ++i) {
+    ASSERT_EQ(later.points[i].t, whole.points[i].t) << i;
+    ASSERT_EQ(later.points[i].q, whole.points[i].q) << i;
+  }
+
+  const double duration = whole.path->duration();
+  std::vector<Trajectory::Span> spans = whole.spans;
+  for (const double at : {0.2, 0.4, 0.6, 0.8}) {  // boundaries on, beside and just past the gap of grid instants
+    const double grid = std::round(at * duration / options.dt) * options.dt;
+    for (const double off : {0.0, 0.4e-3 * options.dt, -0.9e-3 * options.dt, 1.5e-3 * options.dt}) {
+      Trajectory::Span s;
+      s.t0 = s.t1 = grid + off;
+      spans.push_back(s);
+    }
+  }
+  const Trajectory dense = sampleTrajectory(whole.path, spans, options.dt);
+  std::vector<double> ends{0.0, duration, 0.5 * options.dt, duration - 0.5 * options.dt};
+  for (const Trajectory::Span& s : spans) ends.insert(ends.end(), {s.t0, s.t1, s.t0 + 1e-10, s.t1 - 1e-10});
+  for (int k = 1; k < 40; ++k) ends.push_back(duration * k / 40.0 + 0.37 * options.dt);
+  for (const Trajectory* full : {&whole, &dense}) {
+    for (std::size_t i = 0; i < ends.size(); ++i)
+      for (std::size_t j = i; j < ends.size(); j += 7) {
+        const double t0 = std::min(ends[i], ends[j]), t1 = std::max(ends[i], ends[j]);
+        if (t1 > duration || t0 < 0.0) continue;
+        SCOPED_TRACE(testing::Message() << "[" << t0 << ", " << t1 << "]");
+        Trajectory from = *full;
+        from.points.clear();
+        const Trajectory window = sampleWindow(from, options.dt, t0, t1);
+        ASSERT_FALSE(window.points.empty());
+        const auto at = std::find_if(full->points.begin(), full->points.end(),
+                                     [&](const TrajectoryPoint& p) { return p.t == window.points.front().t; });
+        ASSERT_NE(at, full->points.end());
+        ASSERT_LE(window.points.size(), static_cast<std::size_t>(full->points.end() - at));
+        for (std::size_t k = 0; k < window.points.size(); ++k) {
+          ASSERT_EQ(window.points[k].t, at[static_cast<std::ptrdiff_t>(k)].t) << k;
+          ASSERT_EQ(window.points[k].q, at[static_cast<std::ptrdiff_t>(k)].q) << k;
+        }
+        EXPECT_EQ(sampleCover(window, t0, t1), sampleCover(*full, t0, t1));
+      }
   }
 }
 

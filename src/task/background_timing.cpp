@@ -19,12 +19,13 @@ BackgroundTiming::BackgroundTiming(const KinematicLimits& limits, const TimingOp
 
 BackgroundTiming::~BackgroundTiming() { finish(); }
 
-void BackgroundTiming::add(const std::vector<PathSegment>& segments, std::shared_ptr<const CollisionChecker> checker) {
+void BackgroundTiming::add(const std::vector<PathSegment>& segments, std::shared_ptr<const CollisionChecker> checker,
+                           std::optional<MeasureSpec> measure) {
   if (!ticket_) return;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     incoming_.insert(incoming_.end(), segments.begin(), segments.end());
-    incoming_motions_.emplace_back(segments.size(), std::move(checker));
+    incoming_motions_.push_back(Incoming{segments.size(), std::move(checker), std::move(measure)});
   }
   wake_.notify_one();
 }
@@ -46,6 +47,11 @@ std::vector<std::optional<RecheckResult>> BackgroundTiming::checks() const {
   return recheck_->results();
 }
 
+std::vector<std::optional<MotionMeasures>> BackgroundTiming::measures() const {
+  if (!recheck_) return {};
+  return recheck_->measures();
+}
+
 void BackgroundTiming::work() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
@@ -53,12 +59,12 @@ void BackgroundTiming::work() {
     if (incoming_.empty()) return;  // stopped, and everything added is timed
     for (PathSegment& s : incoming_) segments_.push_back(std::move(s));
     incoming_.clear();
-    std::vector<std::pair<std::size_t, std::shared_ptr<const CollisionChecker>>> motions;
+    std::vector<Incoming> motions;
     motions.swap(incoming_motions_);
     lock.unlock();
     try {
       if (recheck_)
-        for (auto& [count, checker] : motions) recheck_->add(count, std::move(checker));
+        for (Incoming& m : motions) recheck_->add(m.segments, std::move(m.checker), std::move(m.measure));
       from_ = timings_->prepare(segments_, from_, limits_, options_);
       if (recheck_) recheck_->check(*timings_, from_);
     } catch (...) {

@@ -28,18 +28,25 @@ const Trajectory::Blend* blendAt(const Trajectory& trajectory, double t, double 
 BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const KinematicLimits& limits,
                                 const TimingOptions& options,
                                 const std::function<std::vector<double>(const Trajectory&, const std::vector<int>&)>& check,
-                                int max_rounds, SpanTimings* prepared) {
+                                int max_rounds, SpanTimings* prepared, bool check_unsampled) {
   BlendRepair out;
   std::vector<int> changed(segments.size());
   for (std::size_t k = 0; k < segments.size(); ++k) changed[k] = static_cast<int>(k);
   SpanTimings own;
   SpanTimings& reuse = prepared != nullptr ? *prepared : own;  // each round re-times only the runs it changed
+  // The last round's trajectory, sampled whole where the check was given it unsampled.
+  const auto finish = [&] {
+    if (check_unsampled) sampleWhole(out.trajectory, options.dt, recycledStorage(reuse));
+  };
   for (;;) {
     reuse.recycle(std::move(out.trajectory));  // the last round's samples: their memory is faulted in already
-    out.trajectory = timeParameterize(segments, limits, options, reuse);
+    out.trajectory = timeParameterize(segments, limits, options, reuse, !check_unsampled);
     ++out.rounds;
     out.collisions = check(out.trajectory, changed);
-    if (out.collisions.empty() || !options.blend || out.rounds > max_rounds) return out;
+    if (out.collisions.empty() || !options.blend || out.rounds > max_rounds) {
+      finish();
+      return out;
+    }
     std::vector<int> reduced;  // each corner once a round
     for (double t : out.collisions) {
       const Trajectory::Blend* blend = blendAt(out.trajectory, t, options.dt);
@@ -49,7 +56,10 @@ BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const Kinema
       if (deviation < kSmallestDeviation) deviation = 0.0;
       reduced.push_back(blend->segment);
     }
-    if (reduced.empty()) return out;
+    if (reduced.empty()) {
+      finish();
+      return out;
+    }
     out.reduced += static_cast<int>(reduced.size());
     changed = reduced;
   }

@@ -16,6 +16,7 @@
 #include "puma_blocks/task/arm_search.h"
 #include "puma_blocks/task/background_timing.h"
 #include "puma_blocks/task/grasp_candidates.h"
+#include "puma_blocks/task/motion_measures.h"
 #include "puma_blocks/task/blend_repair.h"
 #include "puma_blocks/task/blocks_problem.h"
 #include "puma_blocks/task/strategy.h"
@@ -125,10 +126,18 @@ class TaskRun {
                                           const std::vector<std::optional<RecheckResult>>& ahead) const;
   // The runs of `segments` (all the motions') timed and each motion re-checked on its run, here: what the
   // background timing does while the task plans, where it could not. The checks' time is added to `check_s`.
-  std::pair<std::unique_ptr<SpanTimings>, std::vector<std::optional<RecheckResult>>> timeAndCheckRuns(
-      const std::vector<PathSegment>& segments, double& check_s) const;
+  struct AheadWork {
+    std::unique_ptr<SpanTimings> timings;
+    std::vector<std::optional<RecheckResult>> checks;
+    std::vector<std::optional<MotionMeasures>> measures;
+  };
+  AheadWork timeAndCheckRuns(const std::vector<PathSegment>& segments, double& check_s) const;
+  MeasureSpec measureSpec(const PlannedMotion& m) const;
   void reportCheckFailure(std::size_t motion, double t, const JointVector& q);
-  void measureMotions();
+  // Each motion's lengths and clearance: on its run (`ahead[i]` where it holds, the run measured before blend repair
+  // and not changed since), or on the trajectory where it is in no run of `runs`.
+  void measureMotions(const SpanTimings& runs, const std::vector<std::pair<int, int>>& ranges,
+                      const std::vector<std::optional<MotionMeasures>>& ahead);
   void measureDurations();
   void checkGoal();
 
@@ -231,7 +240,7 @@ void TaskRun::record(int move_index, std::vector<PlannedMotion> motions) {
     result_.polish.saved_s += m.record.polish_saved_s;
     result_.polish.time_s += m.record.polish_time_s;
     result_.polish.timings += m.record.polish_timings;
-    if (background_timing_) background_timing_->add(m.segments, m.checker);
+    if (background_timing_) background_timing_->add(m.segments, m.checker, measureSpec(m));
     motions_.push_back(std::move(m));
     motion_move_.push_back(move_index);
   }
@@ -464,12 +473,22 @@ void TaskRun::timeAndCheck() {
   // Most motions were re-checked on their runs as those were timed, in the background while the task planned.
   std::unique_ptr<SpanTimings> prepared;
   std::vector<std::optional<RecheckResult>> ahead;
+  std::vector<std::optional<MotionMeasures>> measured;  // on the runs, ahead; dropped where blend repair changes a run
   if (background_timing_) {
     prepared = background_timing_->finish();
     ahead = background_timing_->checks();
+    measured = background_timing_->measures();
   }
   background_timing_.reset();
-  if (!prepared && options_.recheck_ahead) std::tie(prepared, ahead) = timeAndCheckRuns(segments, check_s);
+  if (!prepared && options_.recheck_ahead) {
+    AheadWork work = timeAndCheckRuns(segments, check_s);
+    prepared = std::move(work.timings);
+    ahead = std::move(work.checks);
+    measured = std::move(work.measures);
+  }
+  // The runs the last round keeps, for measuring the motions on them.
+  if (!prepared) prepared = std::make_unique<SpanTimings>();
+  measured.resize(motions_.size());
   for (const std::optional<RecheckResult>& r : ahead) {
     if (!r) continue;
     result_.checked_states += r->exact_checks;
@@ -486,8 +505,11 @@ void TaskRun::timeAndCheck() {
           if (prepared) known = aheadFailures(t, *prepared, ranges, ahead);
           for (std::size_t i = 0; i < motions_.size() && i < ahead.size(); ++i) motion_valid[i] = ahead[i] && ahead[i]->valid;
         } else {
-          for (std::size_t i = 0; i < motions_.size(); ++i)
-            if (motion_valid[i] && spanChanged(t, ranges[i], changed)) motion_valid[i] = false;
+          for (std::size_t i = 0; i < motions_.size(); ++i) {
+            if (!spanChanged(t, ranges[i], changed)) continue;
+            motion_valid[i] = false;
+            measured[i].reset();
+          }
         }
         // The motions found colliding ahead are not checked again: their collisions are known.
         std::vector<bool> skip = motion_valid;
@@ -503,13 +525,13 @@ void TaskRun::timeAndCheck() {
         for (const CheckFailure& f : failures) times.push_back(f.t);
         return times;
       },
-      /*max_rounds=*/64, prepared.get());
+      /*max_rounds=*/64, prepared.get(), /*check_unsampled=*/true);
   result_.trajectory = std::move(repaired.trajectory);
   result_.blends_reduced = repaired.reduced;
   if (!failures.empty()) reportCheckFailure(failures.front().motion, failures.front().t, failures.front().q);
-  // Clearances and lengths are measured along the final trajectory, and counted with the checks.
+  // Clearances and lengths are measured on the final runs, and counted with the checks.
   const Clock::time_point tm = Clock::now();
-  measureMotions();
+  measureMotions(*prepared, ranges, measured);
   check_s += secondsSince(tm);
   result_.timing.check_s = check_s;
   result_.timing.timing_s = secondsSince(t0) - check_s;
@@ -577,11 +599,22 @@ RecheckOptions TaskRun::recheckOptions() const {
   return recheck;
 }
 
-std::pair<std::unique_ptr<SpanTimings>, std::vector<std::optional<RecheckResult>>> TaskRun::timeAndCheckRuns(
-    const std::vector<PathSegment>& segments, double& check_s) const {
+MeasureSpec TaskRun::measureSpec(const PlannedMotion& m) const {
+  // Distance queries cost ten validity checks or more: transfers get 24 samples, tool lines (short, slow) 6.
+  constexpr int kTransferClearanceSamples = 24, kToolLineClearanceSamples = 6;
+  MeasureSpec spec;
+  spec.robot = context_.robot;
+  spec.base = scenario_.basePose();
+  // Clearance from the scene as it is (the checker's padding is the margin, added back).
+  spec.scene = m.clearance_checker ? m.clearance_checker : m.checker;
+  spec.clearance_samples = isToolLine(m.record.kind) ? kToolLineClearanceSamples : kTransferClearanceSamples;
+  return spec;
+}
+
+TaskRun::AheadWork TaskRun::timeAndCheckRuns(const std::vector<PathSegment>& segments, double& check_s) const {
   auto timings = std::make_unique<SpanTimings>();
   RunRecheck runs(recheckOptions(), options_.timing.dt);
-  for (const PlannedMotion& m : motions_) runs.add(m.segments.size(), m.checker);
+  for (const PlannedMotion& m : motions_) runs.add(m.segments.size(), m.checker, measureSpec(m));
   try {
     const std::size_t timed = timings->prepare(segments, 0, options_.limits, options_.timing);
     const Clock::time_point t0 = Clock::now();
@@ -590,7 +623,7 @@ std::pair<std::unique_ptr<SpanTimings>, std::vector<std::optional<RecheckResult>
   } catch (const InputError&) {
     // Segments that do not time are reported by the timing that follows.
   }
-  return {std::move(timings), runs.results()};
+  return {std::move(timings), runs.results(), runs.measures()};
 }
 
 // The first collision of every motion that has one (in order), empty when the trajectory is free. Motions marked
@@ -614,8 +647,13 @@ std::vector<CheckFailure> TaskRun::checkTrajectory(const Trajectory& trajectory,
   parallelFor(order.size(), options_.threads, [&](std::size_t o) {
     const std::size_t k = order[o];
     const PlannedMotion& m = motions_[pending[k]];
-    const auto [a, b] = sampleCover(trajectory, m.record.t_start, m.record.t_end);
-    checked[k] = recheckTrajectory(*m.checker, trajectory, a, b, recheck);
+    // Blend repair hands over its rounds unsampled: each motion samples its own stretch.
+    const bool unsampled = trajectory.points.empty();
+    const Trajectory window =
+        unsampled ? sampleWindow(trajectory, options_.timing.dt, m.record.t_start, m.record.t_end) : Trajectory{};
+    const Trajectory& sampled = unsampled ? window : trajectory;
+    const auto [a, b] = sampleCover(sampled, m.record.t_start, m.record.t_end);
+    checked[k] = recheckTrajectory(*m.checker, sampled, a, b, recheck);
   });
   std::vector<CheckFailure> failures;
   for (std::size_t k = 0; k < pending.size(); ++k) {
@@ -630,40 +668,33 @@ std::vector<CheckFailure> TaskRun::checkTrajectory(const Trajectory& trajectory,
   return failures;
 }
 
-void TaskRun::measureMotions() {
+void TaskRun::measureMotions(const SpanTimings& runs, const std::vector<std::pair<int, int>>& ranges,
+                             const std::vector<std::optional<MotionMeasures>>& ahead) {
   const Trajectory& trajectory = result_.trajectory;
-  const RobotModel& robot = *context_.robot;
-  const Pose base = scenario_.basePose();
-  // Each motion's own stretch of time: shared blend arcs split in the middle.
+  // Each motion's own stretch of time on the trajectory, for one in no run: shared blend arcs split in the middle.
   const std::size_t n = motions_.size();
   std::vector<double> own(n + 1, 0.0);
   own[n] = trajectory.duration();
   for (std::size_t i = 1; i < n; ++i)
     own[i] = 0.5 * (motions_[i - 1].record.t_end + motions_[i].record.t_start);
-  constexpr double kLengthStep = 0.01;  // s between the states whose distances are summed
-  // Distance queries cost ten validity checks or more: transfers get 24 samples, tool lines (short, slow) 6.
-  constexpr int kTransferClearanceSamples = 24, kToolLineClearanceSamples = 6;
-  // Each motion measured on its own (side by side, like the re-check), into its own record.
+  // A motion is measured on its run alone from t = 0, as the runs are measured ahead (its samples then do not
+  // depend on how long the motions before it take), so that what is reported is the same with or without that.
   parallelFor(n, options_.threads, [&](std::size_t i) {
     PlannedMotion& m = motions_[i];
     MotionRecord& rec = m.record;
-    const auto steps = static_cast<long>(std::ceil((own[i + 1] - own[i]) / kLengthStep));
-    JointVector q = trajectory.at(own[i]).q;
-    Eigen::Vector3d tool = (base * toolPose(robot, q)).translation();
-    rec.joint_length = rec.tool_length = 0.0;
-    for (long k = 1; k <= steps; ++k) {
-      const JointVector next = trajectory.at(own[i] + (own[i + 1] - own[i]) * static_cast<double>(k) / steps).q;
-      const Eigen::Vector3d next_tool = (base * toolPose(robot, next)).translation();
-      rec.joint_length += jointDistance(q, next);
-      rec.tool_length += (next_tool - tool).norm();
-      q = next;
-      tool = next_tool;
+    MotionMeasures measures;
+    const auto first = static_cast<std::size_t>(ranges[i].first), end = static_cast<std::size_t>(ranges[i].second) + 1;
+    const std::optional<std::size_t> run = first < end ? runs.keptRun(first, end - 1) : std::nullopt;
+    if (ahead[i] && run) {
+      measures = *ahead[i];
+    } else if (run) {
+      measures = measureOnRun(measureSpec(m), runs.runTrajectory(*run, options_.timing.dt), *run, first, end);
+    } else {
+      measures = measureMotion(measureSpec(m), trajectory, own[i], own[i + 1], rec.t_start, rec.t_end);
     }
-    // Clearance from the scene as it is (the checker's padding is the margin, added back).
-    const auto [a, b] = sampleCover(trajectory, rec.t_start, rec.t_end);
-    const CollisionChecker& scene = m.clearance_checker ? *m.clearance_checker : *m.checker;
-    const int samples = isToolLine(rec.kind) ? kToolLineClearanceSamples : kTransferClearanceSamples;
-    rec.min_clearance = sampledClearance(scene, trajectory, a, b, samples, std::numeric_limits<double>::infinity());
+    rec.joint_length = measures.joint_length;
+    rec.tool_length = measures.tool_length;
+    rec.min_clearance = measures.min_clearance;
   });
   double min_clearance = std::numeric_limits<double>::infinity();
   std::map<int, std::size_t> record_index;

@@ -293,8 +293,14 @@ Trajectory timeParameterize(const std::vector<PathSegment>& segments, const Kine
   return timeParameterize(segments, limits, options, fresh);
 }
 
+std::vector<TrajectoryPoint> recycledStorage(SpanTimings& reuse) {
+  std::vector<TrajectoryPoint> storage = std::move(reuse.storage_);
+  reuse.storage_.clear();  // moved from: valid but unspecified
+  return storage;
+}
+
 Trajectory timeParameterize(const std::vector<PathSegment>& segments, const KinematicLimits& limits,
-                            const TimingOptions& options, SpanTimings& reuse) {
+                            const TimingOptions& options, SpanTimings& reuse, bool sample) {
   validateOptions(options);
   limits.validate("KinematicLimits");
   const JointLimits joint_limits{limits.velocityLimits(), limits.accelerationLimits()};
@@ -356,8 +362,13 @@ Trajectory timeParameterize(const std::vector<PathSegment>& segments, const Kine
     previous_end = end;
     first = last + 1;
   }
-  Trajectory out = sampleTrajectory(path, std::move(spans), options.dt, std::move(reuse.storage_));
-  reuse.storage_.clear();  // moved from: valid but unspecified
+  Trajectory out;
+  if (sample) {
+    out = sampleTrajectory(path, std::move(spans), options.dt, recycledStorage(reuse));
+  } else {
+    out.path = std::move(path);
+    out.spans = std::move(spans);
+  }
   out.segment_times = std::move(timing.segment_times);
   out.blends = std::move(timing.blends);
   return out;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "joint_vector_math.h"
@@ -16,7 +17,10 @@ void requirePositive(double value, const char* function, const char* name) {
 
 // Grid instants k dt, minus those too close to a boundary, merged with the boundaries. A near-duplicate
 // instant would make finite differences of the samples meaningless (and a controller see a jitter).
-std::vector<double> sampleTimes(double duration, const std::vector<Trajectory::Span>& spans, double dt) {
+// Only the instants near [from, to] are made (at least three grid periods either side, or to the trajectory's
+// ends): each is decided by the boundaries within a period of it, so they are those of the whole list.
+std::vector<double> sampleTimes(double duration, const std::vector<Trajectory::Span>& spans, double dt,
+                                double from = 0.0, double to = std::numeric_limits<double>::infinity()) {
   std::vector<double> boundaries{0.0, duration};
   for (const Trajectory::Span& span : spans) {
     boundaries.push_back(span.t0);
@@ -26,11 +30,19 @@ std::vector<double> sampleTimes(double duration, const std::vector<Trajectory::S
   boundaries.erase(std::unique(boundaries.begin(), boundaries.end()), boundaries.end());
 
   const double gap = 1e-3 * dt;
+  const long k0 = std::max(0L, static_cast<long>(std::floor(from / dt)) - 3);
+  const double stop = to + 3.0 * dt;
   std::vector<double> times;
+  // Where the whole list's merge stands at k0: the boundaries before the previous instant (less the gap) are in.
   std::size_t b = 0;
-  for (long k = 0;; ++k) {
+  if (k0 > 0) {
+    const double previous = static_cast<double>(k0 - 1) * dt - gap;
+    b = static_cast<std::size_t>(std::lower_bound(boundaries.begin(), boundaries.end(), previous) - boundaries.begin());
+  }
+  for (long k = k0;; ++k) {
     const double t = static_cast<double>(k) * dt;
     if (t > duration) break;
+    if (t > stop) return times;
     while (b < boundaries.size() && boundaries[b] < t - gap) times.push_back(boundaries[b++]);
     if (b < boundaries.size() && std::abs(boundaries[b] - t) <= gap) continue;
     times.push_back(t);
@@ -60,6 +72,32 @@ Trajectory sampleTrajectory(std::shared_ptr<const TimedPath> path, std::vector<T
   for (double t : times) trajectory.points.push_back(path->at(t));
   trajectory.path = std::move(path);
   return trajectory;
+}
+
+void sampleWhole(Trajectory& trajectory, double dt, std::vector<TrajectoryPoint> storage) {
+  Trajectory sampled = sampleTrajectory(trajectory.path, std::move(trajectory.spans), dt, std::move(storage));
+  trajectory.points = std::move(sampled.points);
+  trajectory.spans = std::move(sampled.spans);
+}
+
+Trajectory sampleWindow(const Trajectory& trajectory, double dt, double t0, double t1) {
+  requirePositive(dt, "sampleWindow", "dt");
+  if (!trajectory.path) throw InputError("sampleWindow", "path", "expected a timed path");
+  Trajectory window;
+  window.spans = trajectory.spans;
+  window.segment_times = trajectory.segment_times;
+  window.blends = trajectory.blends;
+  window.path = trajectory.path;
+  const std::vector<double> times = sampleTimes(trajectory.path->duration(), trajectory.spans, dt, t0, t1);
+  // The tolerance sampleCover() allows, and a sample more on either side: the window's cover of [t0, t1] is
+  // then the whole trajectory's.
+  auto first = std::lower_bound(times.begin(), times.end(), t0 - 1e-9);
+  auto last = std::lower_bound(first, times.end(), t1 + 1e-9);
+  first -= std::min<std::ptrdiff_t>(2, first - times.begin());
+  last += std::min<std::ptrdiff_t>(2, times.end() - last);
+  window.points.reserve(static_cast<std::size_t>(last - first));
+  for (auto t = first; t != last; ++t) window.points.push_back(trajectory.path->at(*t));
+  return window;
 }
 
 Trajectory resample(const Trajectory& trajectory, double dt) {

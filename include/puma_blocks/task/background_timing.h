@@ -20,7 +20,8 @@ namespace puma_blocks {
 
 /// \brief Times the runs of a task's segments (SpanTimings::prepare) on a pool worker as the task hands
 /// them over, motion by motion, so that the timing after planning finds most runs done and only assembles them;
-/// with `recheck`, re-checks there too each motion whose run is timed (RunRecheck).
+/// with `recheck`, re-checks there too each motion whose run is timed, and measures those given what to measure with
+/// (RunRecheck).
 /// What it times is what timeParameterize() would make of the same segments, to the bit: the trajectory does not
 /// depend on whether, or how far, it got (nor on whether a worker was free: where none is, nothing is timed
 /// ahead and finish() gives nullptr). Not copyable; the destructor stops it and waits for the worker.
@@ -34,14 +35,17 @@ class BackgroundTiming {
   BackgroundTiming& operator=(const BackgroundTiming&) = delete;
 
   /// Appends the segments of the next motion (in the order the task will time them) and, to re-check it on, its
-  /// scene (null: not re-checked).
-  void add(const std::vector<PathSegment>& segments, std::shared_ptr<const CollisionChecker> checker = nullptr);
+  /// scene (null: not re-checked), and what to measure it with (none: not measured; both need `recheck`).
+  void add(const std::vector<PathSegment>& segments, std::shared_ptr<const CollisionChecker> checker = nullptr,
+           std::optional<MeasureSpec> measure = std::nullopt);
   /// Lets the thread time (and re-check) what was added (the caller would have to wait for that anyway), stops it
   /// and hands over what it timed, for timeParameterize() of the segments in the order they were added. Empty
   /// (nullptr) after the first call, or when no worker ran it.
   std::unique_ptr<SpanTimings> finish();
   /// After finish() gave its timings: the re-checks, per motion in the order added (RunRecheck::results).
   std::vector<std::optional<RecheckResult>> checks() const;
+  /// After finish() gave its timings: the measures, per motion in the order added (RunRecheck::measures).
+  std::vector<std::optional<MotionMeasures>> measures() const;
 
  private:
   void work();
@@ -51,8 +55,13 @@ class BackgroundTiming {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::vector<PathSegment> incoming_;  // added, not yet taken by the thread (guarded by mutex_)
-  // The motions added and not yet taken: their segment counts and scenes (guarded by mutex_).
-  std::vector<std::pair<std::size_t, std::shared_ptr<const CollisionChecker>>> incoming_motions_;
+  // The motions added and not yet taken: their segment counts, scenes and measures (guarded by mutex_).
+  struct Incoming {
+    std::size_t segments = 0;
+    std::shared_ptr<const CollisionChecker> checker;
+    std::optional<MeasureSpec> measure;
+  };
+  std::vector<Incoming> incoming_motions_;
   bool stop_ = false;                  // guarded by mutex_
   std::vector<PathSegment> segments_;  // the thread's own
   std::size_t from_ = 0;               // the first segment of the first run not yet timed

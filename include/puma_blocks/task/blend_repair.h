@@ -28,9 +28,12 @@ struct BlendRepair {
 /// it. `segments` is left with the deviations used last. Without blending it times and checks once.
 /// `prepared`, if given, holds runs of `segments` timed ahead (SpanTimings::prepare, BackgroundTiming) and is
 /// used for the rounds' reuse; the answer is the same with or without it.
+/// With `check_unsampled`, `check` is given each round's trajectory without its samples (path, spans, segment
+/// times and blends) and samples what it checks itself (sampleWindow): only the last round's trajectory is
+/// sampled whole, for the result. The answer is the same either way.
 BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const KinematicLimits& limits,
                                 const TimingOptions& options,
                                 const std::function<std::vector<double>(const Trajectory&, const std::vector<int>&)>& check,
-                                int max_rounds = 64, SpanTimings* prepared = nullptr);
+                                int max_rounds = 64, SpanTimings* prepared = nullptr, bool check_unsampled = false);
 
 }  // namespace puma_blocks

@@ -9,12 +9,14 @@
 #include <vector>
 
 #include "puma_blocks/collision/collision_checker.h"
+#include "puma_blocks/task/motion_measures.h"
 #include "puma_blocks/task/trajectory_recheck.h"
 #include "puma_blocks/trajectory/time_parameterization.h"
 
 namespace puma_blocks {
 
-/// \brief Re-checks (recheckTrajectory) each motion that lies in one blended run, on that run alone from t = 0.
+/// \brief Re-checks (recheckTrajectory) each motion that lies in one blended run, on that run alone from t = 0, and
+/// measures it there (measureOnRun) where it is given what to measure with.
 ///
 /// A run taken later by timeParameterize() is the same path shifted in time, so a check of it here checks the
 /// motion in the whole trajectory; its samples differ (the whole trajectory's fall at multiples of dt from its
@@ -26,24 +28,31 @@ class RunRecheck {
   /// `dt`: the sample period the task's timing uses.
   RunRecheck(const RecheckOptions& options, double dt);
 
-  /// The next motion: its number of segments (they follow the previous motion's) and the scene it is checked on.
-  void add(std::size_t segments, std::shared_ptr<const CollisionChecker> checker);
+  /// The next motion: its number of segments (they follow the previous motion's), the scene it is checked on (null:
+  /// not checked) and what it is measured with (none: not measured).
+  void add(std::size_t segments, std::shared_ptr<const CollisionChecker> checker,
+           std::optional<MeasureSpec> measure = std::nullopt);
   /// Checks each motion added and not yet considered whose segments all lie before `timed_until` (as
   /// SpanTimings::prepare returned it), in the runs `timings` keeps.
   void check(const SpanTimings& timings, std::size_t timed_until);
   /// Per motion, in the order added: what its check found, or nothing (not in one run, or not reached yet).
   const std::vector<std::optional<RecheckResult>>& results() const { return results_; }
+  /// Per motion, in the order added: its measures on its run, or nothing (not in one run, not measured, or not
+  /// reached yet).
+  const std::vector<std::optional<MotionMeasures>>& measures() const { return measures_; }
 
  private:
   struct Motion {
     std::size_t first = 0, end = 0;  // its segments [first, end)
     std::shared_ptr<const CollisionChecker> checker;
+    std::optional<MeasureSpec> measure;
   };
 
   RecheckOptions options_;
   double dt_;
   std::vector<Motion> motions_;
   std::vector<std::optional<RecheckResult>> results_;
+  std::vector<std::optional<MotionMeasures>> measures_;
   std::size_t segments_ = 0;  // segments added
   std::size_t next_ = 0;      // the first motion not yet considered
   // The run last sampled: consecutive motions share it.

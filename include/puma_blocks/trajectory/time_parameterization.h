@@ -101,11 +101,17 @@ class SpanTimings {
   int reused_ = 0, timed_ = 0;
   std::vector<TrajectoryPoint> storage_;
   friend Trajectory timeParameterize(const std::vector<PathSegment>&, const KinematicLimits&, const TimingOptions&,
-                                     SpanTimings&);
+                                     SpanTimings&, bool);
+  friend std::vector<TrajectoryPoint> recycledStorage(SpanTimings&);
 };
 
 /// \brief timeParameterize() reusing the runs `reuse` kept from the last call (see SpanTimings), which it updates.
+/// Without `sample` the trajectory has no points (its path, spans, segment times and blends are there), for a
+/// caller that samples what it needs (sampleWindow, sampleWhole; `reuse`'s recycled memory is then left there).
 Trajectory timeParameterize(const std::vector<PathSegment>& segments, const KinematicLimits& limits,
-                            const TimingOptions& options, SpanTimings& reuse);
+                            const TimingOptions& options, SpanTimings& reuse, bool sample = true);
+
+/// \brief Hands the memory SpanTimings::recycle() was given to sampleWhole().
+std::vector<TrajectoryPoint> recycledStorage(SpanTimings& reuse);
 
 }  // namespace puma_blocks

@@ -62,6 +62,16 @@ struct Trajectory {
 Trajectory sampleTrajectory(std::shared_ptr<const TimedPath> path, std::vector<Trajectory::Span> spans, double dt,
                             std::vector<TrajectoryPoint> storage = {});
 
+/// \brief `trajectory`, timed but not sampled (timeParameterize() with `sample` false), sampled whole every `dt` as
+/// timeParameterize() samples, into `storage`'s memory. \throws InputError as sampleTrajectory() does.
+void sampleWhole(Trajectory& trajectory, double dt, std::vector<TrajectoryPoint> storage = {});
+
+/// \brief Of the samples sampleWhole() would make of `trajectory` every `dt`, those from the last at or before t0
+/// to the first at or after t1 (all of them where [t0, t1] spans it), with the trajectory's path, spans, segment
+/// times and blends: a part of a trajectory checked without sampling the whole of it. \throws InputError as
+/// sampleTrajectory() does.
+Trajectory sampleWindow(const Trajectory& trajectory, double dt, double t0, double t1);
+
 /// \brief The same trajectory sampled with another period (e.g. finer, for checks or display).
 Trajectory resample(const Trajectory& trajectory, double dt);
 
