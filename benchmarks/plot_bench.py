@@ -28,30 +28,34 @@ def main():
     db, target = sys.argv[1], sys.argv[2]
     table_path = sys.argv[3] if len(sys.argv) > 3 else None
     con = sqlite3.connect(db)
+    # The planner's solve() alone (our `solve time` property; absent from logs of other programs).
+    columns = {row[1] for row in con.execute("PRAGMA table_info(runs)")}
+    solve_time = "r.solve_time" if "solve_time" in columns else "NULL"
     rows = con.execute(
-        "SELECT e.query, p.name, r.time, r.solved, r.solution_length, r.simplified_solution_length, "
+        "SELECT e.query, p.name, r.time, " + solve_time + ", r.solved, r.solution_length, r.simplified_solution_length, "
         "r.valid_checks, r.solution_difference, e.timelimit FROM runs r JOIN experiments e ON r.experimentid = e.id "
         "JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY e.id, p.name, r.run_index").fetchall()
     groups = {}
     order = []
-    for query, planner, time, solved, length, simplified, checks, difference, limit in rows:
+    for query, planner, time, solve, solved, length, simplified, checks, difference, limit in rows:
         key = (query, planner.replace("geometric_", ""))
         if key not in groups:
             groups[key] = []
             order.append(key)
-        groups[key].append((time, solved, length, simplified, checks, difference, limit))
+        groups[key].append((time, solved, length, simplified, checks, difference, limit, solve))
 
-    lines = ["| query | planner | runs | solved | time s: median [q1, q3] | raw / simplified length rad (median, "
-             "solved) | valid checks (median) | distance left when not solved (median) |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| query | planner | runs | solved | time s: median [q1, q3] | solve() alone s: median | raw / simplified "
+             "length rad (median, solved) | valid checks (median) | distance left when not solved (median) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for key in order:
         g = groups[key]
         times = [x[0] for x in g]
         solved = [x for x in g if x[1] == 1]
         unsolved = [x[5] for x in g if x[1] != 1 and x[5] is not None]
-        lines.append("| %s | %s | %d | %.0f%% | %.4f [%.4f, %.4f] | %s | %.0f | %s |" % (
+        solves = [x[7] for x in g if x[7] is not None]
+        lines.append("| %s | %s | %d | %.0f%% | %.4f [%.4f, %.4f] | %s | %s | %.0f | %s |" % (
             key[0], key[1], len(g), 100.0 * len(solved) / len(g), quantile(times, 0.5), quantile(times, 0.25),
-            quantile(times, 0.75),
+            quantile(times, 0.75), "%.4f" % quantile(solves, 0.5) if solves else "-",
             "%.2f / %.2f" % (quantile([x[2] for x in solved], 0.5), quantile([x[3] for x in solved], 0.5))
             if solved else "-",
             quantile([x[4] for x in g], 0.5), "%.3f" % quantile(unsolved, 0.5) if unsolved else "-"))

@@ -111,6 +111,9 @@ TEST(CliBench, ItsLogLoadsIntoOmplsDatabaseWithOneRowPerRun) {
             std::vector<std::string>{"6"});
   EXPECT_EQ(sql(db, "SELECT COUNT(*) FROM runs WHERE solved = 1 AND NOT solution_length > 0"),
             std::vector<std::string>{"0"});
+  // The planner's solve() alone lies inside the run's time, which also holds OMPL's termination thread.
+  EXPECT_EQ(sql(db, "SELECT COUNT(*) FROM runs WHERE solve_time > 0 AND solve_time <= time"),
+            std::vector<std::string>{"6"});
   EXPECT_EQ(sql(db, "SELECT GROUP_CONCAT(DISTINCT run_index) FROM (SELECT run_index FROM runs ORDER BY run_index)"),
             std::vector<std::string>{"0,1,2"});
   for (const auto& entry : fs::directory_iterator(dir))  // no OMPL .console files, no temporaries

@@ -33,7 +33,9 @@ using PlannerExperiment = ot::Benchmark::PlannerExperiment;
 
 // Runs a planner unchanged and counts the checks its solve() makes. OMPL's Benchmark checks the solution path
 // (twice) and simplifies it on the same checkers before its post-run event, so the checkers' totals would mix
-// those checks in; the counts are taken around solve() instead.
+// those checks in; the counts are taken around solve() instead. So is the time of solve() alone: Benchmark's own
+// `time` also holds the start and the join of the thread that evaluates its time limit, which sleeps in 1 ms
+// steps, so a run waits 0 to ~1.2 ms for it to end: most of `time` for a planner that solves in 0.2 ms.
 class CheckCountingPlanner : public ob::Planner {
  public:
   explicit CheckCountingPlanner(const PlanningSetup& setup)
@@ -48,12 +50,14 @@ class CheckCountingPlanner : public ob::Planner {
 
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
     const std::uint64_t v0 = validity_->checks(), m0 = motion_->motionChecks(), r0 = motion_->rakedStates();
+    const ompl::time::point t0 = ompl::time::now();
     // Ctrl-C (requestCancel) ends the run at the planner's next check, like Benchmark's time limit.
     const ob::PlannerStatus status = inner_->solve(
         ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([] { return cancelRequested(); })));
     valid_checks_ = validity_->checks() - v0;
     motion_checks_ = motion_->motionChecks() - m0;
     raked_states_ = motion_->rakedStates() - r0;
+    solve_s_ = ompl::time::seconds(ompl::time::now() - t0);
     return status;
   }
   void setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) override {
@@ -76,12 +80,15 @@ class CheckCountingPlanner : public ob::Planner {
   std::uint64_t motionChecks() const { return motion_checks_; }
   /// States the motion validator checked with the sphere model, in batches (0 with the fcl checker).
   std::uint64_t rakedStates() const { return raked_states_; }
+  /// Wall-clock seconds of the last solve(), the planner's search alone.
+  double solveSeconds() const { return solve_s_; }
 
  private:
   ob::PlannerPtr inner_;
   std::shared_ptr<const ArmValidityChecker> validity_;
   std::shared_ptr<const ArmMotionValidator> motion_;
   std::uint64_t valid_checks_ = 0, motion_checks_ = 0, raked_states_ = 0;
+  double solve_s_ = 0.0;
 };
 
 // Benchmark keeps its results in a protected member; this gives a merged experiment to its log writer.
@@ -118,6 +125,7 @@ Experiment runUnit(const std::shared_ptr<const CollisionChecker>& checker, const
     props["valid checks INTEGER"] = std::to_string(counting->validChecks());
     props["motion checks INTEGER"] = std::to_string(counting->motionChecks());
     props["raked states INTEGER"] = std::to_string(counting->rakedStates());
+    props["solve time REAL"] = ompl::toString(counting->solveSeconds());
     props["run index INTEGER"] = std::to_string(run);
     props["run seed INTEGER"] = std::to_string(options.seed);
     if (props.find("solution difference REAL") == props.end()) {

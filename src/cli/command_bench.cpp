@@ -184,7 +184,9 @@ int runBench(const std::vector<std::string>& args) {
                      "task (solved once with RRTConnect and --seed) and on the queries the scenario names. Prints a\n"
                      "summary; --out writes OMPL's log: `ompl_benchmark_statistics FILE.log -d out.db` reads it.\n"
                      "Results depend on the seeds only: the same with any --threads, and shards merge into the full run\n"
-                     "(`ompl_benchmark_statistics -a -d all.db shard*.log`).\nPlanners: " + joinedPlannerNames(),
+                     "(`ompl_benchmark_statistics -a -d all.db shard*.log`). A run's `time` is OMPL's: it includes 0 to\n"
+                     "~1.2 ms of waiting for OMPL's time-limit thread to stop; `solve_time` is the planner's search alone.\n"
+                     "Planners: " + joinedPlannerNames(),
                      options);
     if (!vm.count("scenario")) return kExitOk;
   }
