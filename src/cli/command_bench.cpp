@@ -105,15 +105,17 @@ double number(const ompl::tools::Benchmark::RunProperties& run, const std::strin
 }
 
 void printSummary(const std::vector<Experiment>& experiments) {
-  std::printf("%-28s %-22s %5s %7s %30s %14s %12s\n", "query", "planner", "runs", "solved",
-              "time s: median [q1, q3]", "length rad", "valid checks");
+  // OMPL's time, then the planner's solve() alone (OMPL's also waits for its time-limit thread: up to ~1.2 ms).
+  std::printf("%-28s %-22s %5s %7s %30s %15s %14s %12s\n", "query", "planner", "runs", "solved",
+              "time s: median [q1, q3]", "solve() s: med", "length rad", "valid checks");
   for (const Experiment& e : experiments) {
     const std::string query = e.parameters.at("query STRING");
     for (const auto& p : e.planners) {
-      std::vector<double> times, lengths, checks;
+      std::vector<double> times, solves, lengths, checks;
       std::size_t solved = 0;
       for (const auto& run : p.runs) {
         times.push_back(number(run, "time REAL"));
+        solves.push_back(number(run, "solve time REAL"));
         checks.push_back(number(run, "valid checks INTEGER"));
         if (number(run, "solved BOOLEAN") == 1.0) {
           ++solved;
@@ -123,9 +125,10 @@ void printSummary(const std::vector<Experiment>& experiments) {
       char time_text[64];
       std::snprintf(time_text, sizeof time_text, "%.4f [%.4f, %.4f]", quantile(times, 0.5), quantile(times, 0.25),
                     quantile(times, 0.75));
-      std::printf("%-28s %-22s %5zu %6.0f%% %30s %14.3f %12.0f\n", query.c_str(), p.name.c_str(), p.runs.size(),
+      std::printf("%-28s %-22s %5zu %6.0f%% %30s %15.5f %14.3f %12.0f\n", query.c_str(), p.name.c_str(),
+                  p.runs.size(),
                   p.runs.empty() ? 0.0 : 100.0 * static_cast<double>(solved) / static_cast<double>(p.runs.size()),
-                  time_text, quantile(lengths, 0.5), quantile(checks, 0.5));
+                  time_text, quantile(solves, 0.5), quantile(lengths, 0.5), quantile(checks, 0.5));
     }
   }
 }
