@@ -5,8 +5,14 @@
 #include <cmath>
 #include <cstdint>
 
+#include <memory>
+
+#include "puma_blocks/collision/collision_checker.h"
+#include "puma_blocks/common/data_paths.h"
 #include "puma_blocks/common/types.h"
+#include "puma_blocks/model/robot_model.h"
 #include "puma_blocks/planning/motion_planner.h"
+#include "puma_blocks/scenario/scenario.h"
 
 namespace puma_blocks::testing_support {
 
@@ -30,6 +36,15 @@ inline PlanOptions viaPointOptions(std::uint64_t seed) {
   o.via_points = 120;
   o.partial_shortcuts = 20;
   return o;
+}
+
+/// The shipped seed-5 scenario's checker (loaded from its YAML, as `bench` and `plan` load it), built once.
+inline std::shared_ptr<const CollisionChecker> seedScenarioChecker() {
+  static const Scenario scenario = loadScenario(dataPath("scenarios/seed-5-two-stacks.yaml"));
+  static const auto robot = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(scenario.urdf));
+  static const auto checker = std::make_shared<const CollisionChecker>(
+      robot, scenario, WorldState::initial(scenario), SelfCollisionMatrix::load(SelfCollisionMatrix::defaultPath()));
+  return checker;
 }
 
 }  // namespace puma_blocks::testing_support

@@ -107,18 +107,10 @@ double jointDistance(const JointVector& a, const JointVector& b) {
   return std::sqrt(s);
 }
 
-std::shared_ptr<const CollisionChecker> seedSceneChecker() {
-  static const Scenario scenario = loadScenario(dataPath("scenarios/seed-5-two-stacks.yaml"));
-  static const auto robot = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(scenario.urdf));
-  static const auto checker = std::make_shared<const CollisionChecker>(
-      robot, scenario, WorldState::initial(scenario), SelfCollisionMatrix::load(SelfCollisionMatrix::defaultPath()));
-  return checker;
-}
-
 // What a fresh run with the same seed leaves after exactly k iterations (evaluations of its termination
 // condition), by brute force over its planner data.
 double distanceAfter(const PlanOptions& options, unsigned int k, bool& solved) {
-  const PlanningSetup setup = makePlanningSetup(seedSceneChecker(), testing_support::aboveBlocks(),
+  const PlanningSetup setup = makePlanningSetup(testing_support::seedScenarioChecker(), testing_support::aboveBlocks(),
                                                 testing_support::aboveDestination(), options);
   unsigned int evaluations = 0;
   const ob::PlannerStatus status =
@@ -144,7 +136,7 @@ TEST_P(ConvergenceTrace, AgreesWithFreshRunsStoppedAfterKIterations) {
     options.planner = GetParam().planner;
     if (*GetParam().range != '\0') options.params["range"] = GetParam().range;
     options.seed = seed;
-    const auto trace = traceConvergence(seedSceneChecker(), testing_support::aboveBlocks(),
+    const auto trace = traceConvergence(testing_support::seedScenarioChecker(), testing_support::aboveBlocks(),
                                         testing_support::aboveDestination(), options, probes);
     ASSERT_EQ(trace.error.size(), probes.size());
     // Before any iteration, only the start is grown: the distance is the start-goal distance.

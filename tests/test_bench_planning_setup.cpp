@@ -22,21 +22,13 @@
 namespace puma_blocks {
 namespace {
 
-std::shared_ptr<const CollisionChecker> seedSceneChecker() {
-  static const Scenario scenario = loadScenario(dataPath("scenarios/seed-5-two-stacks.yaml"));
-  static const auto robot = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(scenario.urdf));
-  static const auto checker = std::make_shared<const CollisionChecker>(
-      robot, scenario, WorldState::initial(scenario), SelfCollisionMatrix::load(SelfCollisionMatrix::defaultPath()));
-  return checker;
-}
-
 // From the arm upright to above the block stacks: quick for every planner used here.
 PlanResult plan(const std::string& planner, std::uint64_t seed) {
   PlanOptions options;
   options.planner = planner;
   options.seed = seed;
   options.time_limit = 30.0;  // generous: only runs that finish can be compared
-  return planMotion(seedSceneChecker(), defaultStart(), testing_support::aboveBlocks(), options);
+  return planMotion(testing_support::seedScenarioChecker(), defaultStart(), testing_support::aboveBlocks(), options);
 }
 
 TEST(PlanningSetup, ConcurrentRunsPlanWhatSequentialRunsPlan) {
@@ -66,7 +58,7 @@ TEST(PlanningSetup, ConcurrentRunsPlanWhatSequentialRunsPlan) {
 TEST(PlanningSetup, SamplersAreMadeUnderTheSeedLock) {
   // Planners allocate their samplers inside solve(); the allocation (one draw from OMPL's global seed generator)
   // must wait while another run is seeding, or it would shift that run's seeds.
-  const PlanningSetup setup = makePlanningSetup(seedSceneChecker(), defaultStart(), testing_support::aboveBlocks(),
+  const PlanningSetup setup = makePlanningSetup(testing_support::seedScenarioChecker(), defaultStart(), testing_support::aboveBlocks(),
                                                 PlanOptions{});
   std::atomic<bool> allocated{false};
   std::unique_lock<std::recursive_mutex> lock(omplSeedMutex());
@@ -86,7 +78,7 @@ TEST(PlanningSetup, BuildsTheArmProblemWithThePlannerNamed) {
   options.planner = "rrt";
   options.max_step = 0.01;
   const JointVector from = testing_support::aboveBlocks(), to = testing_support::aboveDestination();
-  const PlanningSetup setup = makePlanningSetup(seedSceneChecker(), from, to, options);
+  const PlanningSetup setup = makePlanningSetup(testing_support::seedScenarioChecker(), from, to, options);
   EXPECT_EQ(setup.planner->getName(), "RRT");
   EXPECT_EQ(setup.simple->getPlanner(), setup.planner);
   EXPECT_TRUE(setup.planner->isSetup());
@@ -97,13 +89,13 @@ TEST(PlanningSetup, BuildsTheArmProblemWithThePlannerNamed) {
   EXPECT_EQ(toJointVector(pdef.getStartState(0)), from);
   EXPECT_NE(setup.simple->getPathSimplifier(), nullptr);
   options.planner = "nosuch";
-  EXPECT_THROW(makePlanningSetup(seedSceneChecker(), from, to, options), InputError);
+  EXPECT_THROW(makePlanningSetup(testing_support::seedScenarioChecker(), from, to, options), InputError);
 }
 
 std::vector<JointVector> rawPath(SetupDescription description, std::string* printed) {
   PlanOptions options;
   options.seed = 9;
-  const PlanningSetup setup = makePlanningSetup(seedSceneChecker(), testing_support::aboveBlocks(),
+  const PlanningSetup setup = makePlanningSetup(testing_support::seedScenarioChecker(), testing_support::aboveBlocks(),
                                                 testing_support::aboveDestination(), options, description);
   std::ostringstream out;
   setup.simple->print(out);
