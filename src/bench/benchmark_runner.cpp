@@ -35,7 +35,7 @@ using PlannerExperiment = ot::Benchmark::PlannerExperiment;
 // (twice) and simplifies it on the same checkers before its post-run event, so the checkers' totals would mix
 // those checks in; the counts are taken around solve() instead. So is the time of solve() alone: Benchmark's own
 // `time` also holds the start and the join of the thread that evaluates its time limit, which sleeps in 1 ms
-// steps, so a run waits 0 to ~1.2 ms for it to end: most of `time` for a planner that solves in 0.2 ms.
+// steps, so a run waits 0 to ~1.4 ms for it to end: most of `time` for a planner that solves in 0.2 ms.
 class CheckCountingPlanner : public ob::Planner {
  public:
   explicit CheckCountingPlanner(const PlanningSetup& setup)

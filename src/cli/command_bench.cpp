@@ -105,7 +105,7 @@ double number(const ompl::tools::Benchmark::RunProperties& run, const std::strin
 }
 
 void printSummary(const std::vector<Experiment>& experiments) {
-  // OMPL's time, then the planner's solve() alone (OMPL's also waits for its time-limit thread: up to ~1.2 ms).
+  // OMPL's time, then the planner's solve() alone (OMPL's also waits for its time-limit thread: up to ~1.4 ms).
   std::printf("%-28s %-22s %5s %7s %30s %15s %14s %12s\n", "query", "planner", "runs", "solved",
               "time s: median [q1, q3]", "solve() s: med", "length rad", "valid checks");
   for (const Experiment& e : experiments) {
@@ -188,7 +188,7 @@ int runBench(const std::vector<std::string>& args) {
                      "summary; --out writes OMPL's log: `ompl_benchmark_statistics FILE.log -d out.db` reads it.\n"
                      "Results depend on the seeds only: the same with any --threads, and shards merge into the full run\n"
                      "(`ompl_benchmark_statistics -a -d all.db shard*.log`). A run's `time` is OMPL's: it includes 0 to\n"
-                     "~1.2 ms of waiting for OMPL's time-limit thread to stop; `solve_time` is the planner's search alone.\n"
+                     "~1.4 ms of waiting for OMPL's time-limit thread to stop; `solve_time` is the planner's search alone.\n"
                      "Planners: " + joinedPlannerNames(),
                      options);
     if (!vm.count("scenario")) return kExitOk;
