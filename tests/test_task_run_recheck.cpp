@@ -9,8 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include "planning_queries.h"
+#include "puma_blocks/common/input_error.h"
 #include "puma_blocks/common/joint_distance.h"
+#include "puma_blocks/planning/motion_planner.h"
 #include "puma_blocks/task/background_timing.h"
+#include "puma_blocks/task/blend_repair.h"
 #include "puma_blocks/task/motion_measures.h"
 #include "puma_blocks/task/run_recheck.h"
 #include "puma_blocks/task/task_solver.h"
@@ -228,9 +232,9 @@ TEST(Concurrency, BackgroundTimingRechecksEachMotionAsRunRecheckDoes) {
   }
 }
 
-// seed-5's solve rounds four blends less after the re-check finds them through an obstacle: found on the runs ahead
-// (their collisions placed on the trajectory from them), the repair makes the very trajectory it makes from the
-// whole trajectory's re-check, on one thread and two.
+// seed-5's solve rounds four blends less after the re-check finds them through an obstacle: found and rounded less
+// on the runs ahead (RunRecheck::Repair), the repair makes the very trajectory it makes from the whole trajectory's
+// re-check, on one thread and two.
 TEST(RunRecheck, TheBlendRepairFromTheRunsCollisionsIsTheWholeTrajectorys) {
   test::Fixture f = test::load("seed-5-two-stacks");
   f.options.recheck_ahead = false;
@@ -262,6 +266,82 @@ TEST(RunRecheck, TheBlendRepairFromTheRunsCollisionsIsTheWholeTrajectorys) {
     // Most of the checking was done on the runs, and less of it in all.
     EXPECT_LT(ahead.recheck_bounds, whole.recheck_bounds);
   }
+}
+
+// A path round the wall, blended far wider than the room the wall leaves (max_deviation 1.5 rad), in one run from rest
+// to rest: its arcs clip the wall, its polyline does not.
+std::vector<PathSegment> clippingRun(const std::shared_ptr<const CollisionChecker>& checker) {
+  PlanOptions plan;
+  plan.seed = 3;
+  plan.interpolate = false;
+  const PlanResult path = planMotion(checker, testing_support::aboveBlocks(), testing_support::aboveDestination(), plan);
+  EXPECT_TRUE(path.solved()) << path.message;
+  EXPECT_GE(path.waypoints.size(), 3u) << "a path round the wall has corners";
+  return polylineSegments(path.waypoints);
+}
+
+TEST(SpanTimings, RetimeRunTimesARunAsAFreshPrepareDoes) {
+  const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
+  const KinematicLimits limits = pumaLimits();
+  const TimingOptions timing = test::blendedTiming(1.5);
+  std::vector<PathSegment> segments = clippingRun(checker);
+  ASSERT_GE(segments.size(), 2u);
+  SpanTimings kept;
+  ASSERT_EQ(kept.prepare(segments, 0, limits, timing), segments.size());
+  const Trajectory before = kept.runTrajectory(0, timing.dt);
+  segments[0].blend_deviation = 0.01;
+  kept.retimeRun(segments, 0, limits, timing);
+  SpanTimings fresh;
+  fresh.prepare(segments, 0, limits, timing);
+  const Trajectory got = kept.runTrajectory(0, timing.dt), want = fresh.runTrajectory(0, timing.dt);
+  EXPECT_NE(got.duration(), before.duration()) << "the corner's change must show, or the test proves nothing";
+  ASSERT_EQ(got.points.size(), want.points.size());
+  for (std::size_t i = 0; i < got.points.size(); ++i) ASSERT_EQ(got.points[i].q, want.points[i].q) << i;
+  EXPECT_THROW(kept.retimeRun(segments, 1, limits, timing), InputError) << "no run starts at segment 1";
+}
+
+// The repair made on a run as it is timed (RunRecheck::Repair, ahead) rounds the same corners as the repair of the
+// whole timed trajectory (timeWithBlendRepair) into the same trajectory, and so does the background thread's.
+TEST(RunRecheck, RepairsARunsBlendsAsTheWholeTrajectorysRepairDoes) {
+  const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
+  const KinematicLimits limits = pumaLimits();
+  const TimingOptions timing = test::blendedTiming(1.5);
+  const RecheckOptions recheck = recheckOptions();
+  std::vector<PathSegment> whole_segments = clippingRun(checker);
+  const BlendRepair whole = timeWithBlendRepair(whole_segments, limits, timing, [&](const Trajectory& t, const std::vector<int>&) {
+    const RecheckResult r = recheckTrajectory(*checker, t, 0.0, t.duration(), recheck);
+    return r.valid ? std::vector<double>{} : std::vector<double>{r.t};
+  });
+  ASSERT_GT(whole.reduced, 0) << "the blends do not reach the wall: the test proves nothing";
+  ASSERT_TRUE(whole.collisions.empty());
+
+  std::vector<PathSegment> segments = clippingRun(checker);
+  RunRecheck runs(recheck, timing.dt);
+  runs.add(segments.size(), checker);
+  SpanTimings timings;
+  RunRecheck::Repair repair{segments, limits, timing};
+  runs.check(timings, timings.prepare(segments, 0, limits, timing), repair);
+  EXPECT_EQ(repair.reduced, whole.reduced);
+  ASSERT_EQ(segments.size(), whole_segments.size());
+  for (std::size_t k = 0; k < segments.size(); ++k)
+    EXPECT_EQ(segments[k].blend_deviation, whole_segments[k].blend_deviation) << "segment " << k;
+  ASSERT_TRUE(runs.results()[0].has_value());
+  EXPECT_TRUE(runs.results()[0]->valid);
+  // The repaired run is the one kept: the timing that follows takes it as it is.
+  const Trajectory taken = timeParameterize(segments, limits, timing, timings);
+  EXPECT_EQ(timings.reused(), 1);
+  ASSERT_EQ(taken.points.size(), whole.trajectory.points.size());
+  for (std::size_t i = 0; i < taken.points.size(); ++i) ASSERT_EQ(taken.points[i].q, whole.trajectory.points[i].q) << i;
+
+  BackgroundTiming background(limits, timing, recheck, /*repair_blends=*/true);
+  background.add(clippingRun(checker), checker);
+  ASSERT_NE(background.finish(), nullptr);
+  EXPECT_EQ(background.blendsReduced(), whole.reduced);
+  const std::vector<double> deviations = background.deviations();
+  ASSERT_EQ(deviations.size(), segments.size());
+  for (std::size_t k = 0; k < segments.size(); ++k) EXPECT_EQ(deviations[k], segments[k].blend_deviation) << k;
+  ASSERT_EQ(background.checks().size(), 1u);
+  expectSameResult(background.checks()[0], runs.results()[0]);
 }
 
 }  // namespace

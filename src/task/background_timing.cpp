@@ -6,8 +6,8 @@
 namespace puma_blocks {
 
 BackgroundTiming::BackgroundTiming(const KinematicLimits& limits, const TimingOptions& options,
-                                   std::optional<RecheckOptions> recheck)
-    : limits_(limits), options_(options), timings_(std::make_unique<SpanTimings>()) {
+                                   std::optional<RecheckOptions> recheck, bool repair_blends)
+    : limits_(limits), options_(options), timings_(std::make_unique<SpanTimings>()), repair_(repair_blends) {
   if (recheck) recheck_.emplace(*recheck, options.dt);
   // On a worker of the process's pool. Where none is free, nothing is timed ahead: the task times it all itself,
   // to the same answer.
@@ -47,6 +47,13 @@ std::vector<std::optional<RecheckResult>> BackgroundTiming::checks() const {
   return recheck_->results();
 }
 
+std::vector<double> BackgroundTiming::deviations() const {
+  std::vector<double> out;
+  out.reserve(segments_.size());
+  for (const PathSegment& s : segments_) out.push_back(s.blend_deviation);
+  return out;
+}
+
 std::vector<std::optional<MotionMeasures>> BackgroundTiming::measures() const {
   if (!recheck_) return {};
   return recheck_->measures();
@@ -66,7 +73,13 @@ void BackgroundTiming::work() {
       if (recheck_)
         for (Incoming& m : motions) recheck_->add(m.segments, std::move(m.checker), std::move(m.measure));
       from_ = timings_->prepare(segments_, from_, limits_, options_);
-      if (recheck_) recheck_->check(*timings_, from_);
+      if (recheck_ && repair_) {
+        RunRecheck::Repair repair{segments_, limits_, options_};
+        recheck_->check(*timings_, from_, repair);
+        reduced_ += repair.reduced;
+      } else if (recheck_) {
+        recheck_->check(*timings_, from_);
+      }
     } catch (...) {
       // Segments that do not time (they do not meet, say) are the caller's to report: its own timing meets
       // them and throws. The runs timed before them stay good; the motions not re-checked are the caller's.

@@ -8,8 +8,8 @@ namespace {
 /// Below this (rad) a blend is not worth its arc: stop at the corner instead.
 constexpr double kSmallestDeviation = 1e-3;
 
-// The blend whose arc holds t, or is nearest to it within `slack` (a colliding state found between two samples
-// may lie just outside the arc's interval).
+}  // namespace
+
 const Trajectory::Blend* blendAt(const Trajectory& trajectory, double t, double slack) {
   const Trajectory::Blend* best = nullptr;
   double best_gap = 0.0;
@@ -23,7 +23,11 @@ const Trajectory::Blend* blendAt(const Trajectory& trajectory, double t, double 
   return best;
 }
 
-}  // namespace
+void roundLess(const Trajectory::Blend& blend, std::vector<PathSegment>& segments) {
+  double& deviation = segments[static_cast<std::size_t>(blend.segment)].blend_deviation;
+  deviation = 0.25 * blend.deviation;
+  if (deviation < kSmallestDeviation) deviation = 0.0;
+}
 
 BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const KinematicLimits& limits,
                                 const TimingOptions& options,
@@ -51,9 +55,7 @@ BlendRepair timeWithBlendRepair(std::vector<PathSegment>& segments, const Kinema
     for (double t : out.collisions) {
       const Trajectory::Blend* blend = blendAt(out.trajectory, t, options.dt);
       if (blend == nullptr || std::find(reduced.begin(), reduced.end(), blend->segment) != reduced.end()) continue;
-      double& deviation = segments[static_cast<std::size_t>(blend->segment)].blend_deviation;
-      deviation = 0.25 * blend->deviation;
-      if (deviation < kSmallestDeviation) deviation = 0.0;
+      roundLess(*blend, segments);
       reduced.push_back(blend->segment);
     }
     if (reduced.empty()) {

@@ -130,8 +130,9 @@ class TaskRun {
     std::unique_ptr<SpanTimings> timings;
     std::vector<std::optional<RecheckResult>> checks;
     std::vector<std::optional<MotionMeasures>> measures;
+    int blends_reduced = 0;  // corners the runs' own repair rounded less (in the segments given)
   };
-  AheadWork timeAndCheckRuns(const std::vector<PathSegment>& segments, double& check_s) const;
+  AheadWork timeAndCheckRuns(std::vector<PathSegment>& segments, double& check_s) const;
   MeasureSpec measureSpec(const PlannedMotion& m) const;
   void reportCheckFailure(std::size_t motion, double t, const JointVector& q);
   // Each motion's lengths and clearance: on its run (`ahead[i]` where it holds, the run measured before blend repair
@@ -375,7 +376,8 @@ TaskResult TaskRun::run() {
   if ((options_.threads == 0 ? defaultThreads() : options_.threads) > 1)
     background_timing_ = std::make_unique<BackgroundTiming>(
         options_.limits, options_.timing,
-        options_.recheck_ahead ? std::optional<RecheckOptions>(recheckOptions()) : std::nullopt);
+        options_.recheck_ahead ? std::optional<RecheckOptions>(recheckOptions()) : std::nullopt,
+        /*repair_blends=*/options_.recheck_ahead);
 
   const Clock::time_point ts = Clock::now();
   task_ = abstractTask(scenario_, world_);
@@ -474,10 +476,16 @@ void TaskRun::timeAndCheck() {
   std::unique_ptr<SpanTimings> prepared;
   std::vector<std::optional<RecheckResult>> ahead;
   std::vector<std::optional<MotionMeasures>> measured;  // on the runs, ahead; dropped where blend repair changes a run
+  int reduced_ahead = 0;  // corners the runs' repair rounded less, ahead
   if (background_timing_) {
     prepared = background_timing_->finish();
     ahead = background_timing_->checks();
     measured = background_timing_->measures();
+    // The runs were repaired as they were timed: their segments time as the thread left them.
+    const std::vector<double> deviations = background_timing_->deviations();
+    for (std::size_t k = 0; k < deviations.size() && k < segments.size(); ++k)
+      segments[k].blend_deviation = deviations[k];
+    reduced_ahead = background_timing_->blendsReduced();
   }
   background_timing_.reset();
   if (!prepared && options_.recheck_ahead) {
@@ -485,6 +493,7 @@ void TaskRun::timeAndCheck() {
     prepared = std::move(work.timings);
     ahead = std::move(work.checks);
     measured = std::move(work.measures);
+    reduced_ahead = work.blends_reduced;
   }
   // The runs the last round keeps, for measuring the motions on them.
   if (!prepared) prepared = std::make_unique<SpanTimings>();
@@ -527,7 +536,7 @@ void TaskRun::timeAndCheck() {
       },
       /*max_rounds=*/64, prepared.get(), /*check_unsampled=*/true);
   result_.trajectory = std::move(repaired.trajectory);
-  result_.blends_reduced = repaired.reduced;
+  result_.blends_reduced = reduced_ahead + repaired.reduced;
   if (!failures.empty()) reportCheckFailure(failures.front().motion, failures.front().t, failures.front().q);
   // Clearances and lengths are measured on the final runs, and counted with the checks.
   const Clock::time_point tm = Clock::now();
@@ -611,19 +620,22 @@ MeasureSpec TaskRun::measureSpec(const PlannedMotion& m) const {
   return spec;
 }
 
-TaskRun::AheadWork TaskRun::timeAndCheckRuns(const std::vector<PathSegment>& segments, double& check_s) const {
+TaskRun::AheadWork TaskRun::timeAndCheckRuns(std::vector<PathSegment>& segments, double& check_s) const {
   auto timings = std::make_unique<SpanTimings>();
+  int blends_reduced = 0;
   RunRecheck runs(recheckOptions(), options_.timing.dt);
   for (const PlannedMotion& m : motions_) runs.add(m.segments.size(), m.checker, measureSpec(m));
   try {
     const std::size_t timed = timings->prepare(segments, 0, options_.limits, options_.timing);
     const Clock::time_point t0 = Clock::now();
-    runs.check(*timings, timed);
+    RunRecheck::Repair repair{segments, options_.limits, options_.timing};
+    runs.check(*timings, timed, repair);
+    blends_reduced = repair.reduced;
     check_s += secondsSince(t0);
   } catch (const InputError&) {
     // Segments that do not time are reported by the timing that follows.
   }
-  return {std::move(timings), runs.results(), runs.measures()};
+  return {std::move(timings), runs.results(), runs.measures(), blends_reduced};
 }
 
 // The first collision of every motion that has one (in order), empty when the trajectory is free. Motions marked

@@ -258,6 +258,14 @@ std::size_t SpanTimings::prepare(const std::vector<PathSegment>& segments, std::
   return from;
 }
 
+void SpanTimings::retimeRun(const std::vector<PathSegment>& segments, std::size_t first, const KinematicLimits& limits,
+                            const TimingOptions& options) {
+  if (first >= runs_.size() || !runs_[first].kept)
+    throw InputError(kSource, "retimeRun", "no run is kept at segment " + std::to_string(first));
+  const std::size_t last = first + runs_[first].lines.size() - 1;
+  timeRun(segments, first, last, options, limits.velocityLimits(), limits.accelerationLimits());
+}
+
 std::optional<std::size_t> SpanTimings::keptRun(std::size_t first, std::size_t last) const {
   // Runs are kept by their first segment; the one holding `first` starts there or before it.
   for (std::size_t f = std::min(first + 1, runs_.size()); f-- > 0;) {

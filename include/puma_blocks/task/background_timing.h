@@ -24,12 +24,15 @@ namespace puma_blocks {
 /// (RunRecheck).
 /// What it times is what timeParameterize() would make of the same segments, to the bit: the trajectory does not
 /// depend on whether, or how far, it got (nor on whether a worker was free: where none is, nothing is timed
-/// ahead and finish() gives nullptr). Not copyable; the destructor stops it and waits for the worker.
+/// ahead and finish() gives nullptr). With `repair_blends` (and a re-check) it also repairs each run's blends there
+/// (RunRecheck::Repair): the segments it was given then time as deviations() says. Not copyable; the destructor
+/// stops it and waits for the worker.
 class BackgroundTiming {
  public:
   /// `recheck`: re-check each motion on its run (sampled every options.dt), for checks() to hand over.
+  /// `repair_blends`: round less, run by run, the corners whose arcs a re-check finds colliding.
   BackgroundTiming(const KinematicLimits& limits, const TimingOptions& options,
-                   std::optional<RecheckOptions> recheck = std::nullopt);
+                   std::optional<RecheckOptions> recheck = std::nullopt, bool repair_blends = false);
   ~BackgroundTiming();
   BackgroundTiming(const BackgroundTiming&) = delete;
   BackgroundTiming& operator=(const BackgroundTiming&) = delete;
@@ -46,6 +49,11 @@ class BackgroundTiming {
   std::vector<std::optional<RecheckResult>> checks() const;
   /// After finish() gave its timings: the measures, per motion in the order added (RunRecheck::measures).
   std::vector<std::optional<MotionMeasures>> measures() const;
+  /// After finish() gave its timings: the blend deviation of each segment it was given, as the repair left it (the
+  /// given ones without `repair_blends`; empty when nothing was timed ahead).
+  std::vector<double> deviations() const;
+  /// After finish() gave its timings: the corners the repair rounded less (a corner rounded twice counts twice).
+  int blendsReduced() const { return reduced_; }
 
  private:
   void work();
@@ -67,6 +75,8 @@ class BackgroundTiming {
   std::size_t from_ = 0;               // the first segment of the first run not yet timed
   std::unique_ptr<SpanTimings> timings_;
   std::optional<RunRecheck> recheck_;  // the thread's own
+  const bool repair_;
+  int reduced_ = 0;                    // the thread's own
   std::optional<WorkerPool::Ticket> ticket_;  // the pool's worker running work(); none when no worker was free
 };
 

@@ -20,6 +20,14 @@ struct BlendRepair {
   int rounds = 0;              ///< timings made
 };
 
+/// \brief The blend whose arc holds `t`, or the nearest one within `slack` of it (a colliding state found between
+/// two samples may lie just outside the arc's interval); null where none is that near.
+const Trajectory::Blend* blendAt(const Trajectory& trajectory, double t, double slack);
+
+/// \brief Rounds the corner of `blend` less, as each round of timeWithBlendRepair() does: a quarter of the deviation
+/// it was built with, and a stop (0) below 1e-3 rad. `blend.segment` indexes `segments`.
+void roundLess(const Trajectory::Blend& blend, std::vector<PathSegment>& segments);
+
 /// \brief Times `segments` with `options`, checks the result with `check` (the times of colliding states it
 /// finds, empty when free; its second argument lists the segments whose corner changed since the last check, all
 /// of them the first time, so that a caller may skip the spans whose geometry is the same), and while a collision lies on a blend arc (within one sample period of it) sets that

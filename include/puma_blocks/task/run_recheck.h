@@ -35,6 +35,21 @@ class RunRecheck {
   /// Checks each motion added and not yet considered whose segments all lie before `timed_until` (as
   /// SpanTimings::prepare returned it), in the runs `timings` keeps.
   void check(const SpanTimings& timings, std::size_t timed_until);
+
+  /// \brief Blend repair ahead, on the runs as they are timed: what timeWithBlendRepair() would do to a run, done
+  /// to it alone. The segments the runs were timed from (indexed as the motions'), the limits and options they
+  /// were timed with, and the corners rounded less so far.
+  struct Repair {
+    std::vector<PathSegment>& segments;
+    const KinematicLimits& limits;
+    const TimingOptions& options;
+    int reduced = 0;
+  };
+  /// check(), and where a motion collides on a blend arc of its run, that corner of `repair.segments` is rounded
+  /// less (roundLess, each corner once a round), the run timed again in `timings` and its motions checked and
+  /// measured again, until none collides on an arc (or after as many rounds as timeWithBlendRepair() allows). The
+  /// results are those of the last round, with the checks and bounds of every round counted.
+  void check(SpanTimings& timings, std::size_t timed_until, Repair& repair);
   /// Per motion, in the order added: what its check found, or nothing (not in one run, or not reached yet).
   const std::vector<std::optional<RecheckResult>>& results() const { return results_; }
   /// Per motion, in the order added: its measures on its run, or nothing (not in one run, not measured, or not
@@ -47,6 +62,14 @@ class RunRecheck {
     std::shared_ptr<const CollisionChecker> checker;
     std::optional<MeasureSpec> measure;
   };
+
+  // Motions [begin, end) lie in the run kept at segment `run`: checked and measured there.
+  void checkRun(const SpanTimings& timings, std::size_t run, std::size_t begin, std::size_t end);
+  // The end of the motions from `begin` on that lie in the run kept at `run` (those with nothing to do included).
+  std::size_t runMotionsEnd(const SpanTimings& timings, std::size_t run, std::size_t begin, std::size_t timed_until) const;
+  // Rounds less the corners whose arcs motions [begin, end) collide on; whether it rounded one.
+  bool roundCollidingCorners(std::size_t begin, std::size_t end, Repair& repair);
+  void checkUpTo(SpanTimings* timings, const SpanTimings& read, std::size_t timed_until, Repair* repair);
 
   RecheckOptions options_;
   double dt_;

@@ -86,6 +86,11 @@ class SpanTimings {
   std::size_t prepare(const std::vector<PathSegment>& segments, std::size_t from, const KinematicLimits& limits,
                       const TimingOptions& options);
 
+  /// Times again, from `segments`, the run prepare() timed from segment `first` (blend repair ahead: its corners
+  /// were rounded less). \throws InputError if no run is kept there.
+  void retimeRun(const std::vector<PathSegment>& segments, std::size_t first, const KinematicLimits& limits,
+                 const TimingOptions& options);
+
   /// The first segment of the run kept here that holds segments `first` .. `last`, if one does.
   std::optional<std::size_t> keptRun(std::size_t first, std::size_t last) const;
   /// The run kept here that starts at segment `first`, alone from t = 0, sampled every `dt` as timeParameterize()
