@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdint>
-
 #include <memory>
 
 #include "puma_blocks/collision/collision_checker.h"
@@ -36,6 +35,15 @@ inline PlanOptions viaPointOptions(std::uint64_t seed) {
   o.via_points = 120;
   o.partial_shortcuts = 20;
   return o;
+}
+
+/// The across-the-wall query planned with RRTConnect (seed 3), waypoints only: a path with corners round the wall,
+/// for the blend tests (blended wide, its arcs clip the wall; its polyline does not).
+inline PlanResult roundTheWall(const std::shared_ptr<const CollisionChecker>& checker) {
+  PlanOptions plan;
+  plan.seed = 3;
+  plan.interpolate = false;
+  return planMotion(checker, aboveBlocks(), aboveDestination(), plan);
 }
 
 /// The shipped seed-5 scenario's checker (loaded from its YAML, as `bench` and `plan` load it), built once.

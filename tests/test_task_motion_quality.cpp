@@ -253,10 +253,7 @@ INSTANTIATE_TEST_SUITE_P(SeedScenes, WrittenMotion,
 
 TEST(BlendRepair, ABlendThatClipsTheWallIsCaughtAndRoundedLess) {
   const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
-  PlanOptions plan;
-  plan.seed = 3;
-  plan.interpolate = false;
-  const PlanResult path = planMotion(checker, testing_support::aboveBlocks(), testing_support::aboveDestination(), plan);
+  const PlanResult path = testing_support::roundTheWall(checker);
   ASSERT_TRUE(path.solved()) << path.message;
   ASSERT_GE(path.waypoints.size(), 3u) << "a path round the wall has corners";
   for (std::size_t i = 1; i < path.waypoints.size(); ++i)

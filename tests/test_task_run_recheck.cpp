@@ -12,7 +12,6 @@
 #include "planning_queries.h"
 #include "puma_blocks/common/input_error.h"
 #include "puma_blocks/common/joint_distance.h"
-#include "puma_blocks/planning/motion_planner.h"
 #include "puma_blocks/task/background_timing.h"
 #include "puma_blocks/task/blend_repair.h"
 #include "puma_blocks/task/motion_measures.h"
@@ -271,10 +270,7 @@ TEST(RunRecheck, TheBlendRepairFromTheRunsCollisionsIsTheWholeTrajectorys) {
 // A path round the wall, blended far wider than the room the wall leaves (max_deviation 1.5 rad), in one run from rest
 // to rest: its arcs clip the wall, its polyline does not.
 std::vector<PathSegment> clippingRun(const std::shared_ptr<const CollisionChecker>& checker) {
-  PlanOptions plan;
-  plan.seed = 3;
-  plan.interpolate = false;
-  const PlanResult path = planMotion(checker, testing_support::aboveBlocks(), testing_support::aboveDestination(), plan);
+  const PlanResult path = testing_support::roundTheWall(checker);
   EXPECT_TRUE(path.solved()) << path.message;
   EXPECT_GE(path.waypoints.size(), 3u) << "a path round the wall has corners";
   return polylineSegments(path.waypoints);
