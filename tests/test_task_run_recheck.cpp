@@ -297,7 +297,7 @@ TEST(SpanTimings, RetimeRunTimesARunAsAFreshPrepareDoes) {
 }
 
 // The repair made on a run as it is timed (RunRecheck::Repair, ahead) rounds the same corners as the repair of the
-// whole timed trajectory (timeWithBlendRepair) into the same trajectory, and so does the background thread's.
+// whole timed trajectory (timeWithBlendRepair), into the same trajectory.
 TEST(RunRecheck, RepairsARunsBlendsAsTheWholeTrajectorysRepairDoes) {
   const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
   const KinematicLimits limits = pumaLimits();
@@ -328,16 +328,42 @@ TEST(RunRecheck, RepairsARunsBlendsAsTheWholeTrajectorysRepairDoes) {
   EXPECT_EQ(timings.reused(), 1);
   ASSERT_EQ(taken.points.size(), whole.trajectory.points.size());
   for (std::size_t i = 0; i < taken.points.size(); ++i) ASSERT_EQ(taken.points[i].q, whole.trajectory.points[i].q) << i;
+}
 
-  BackgroundTiming background(limits, timing, recheck, /*repair_blends=*/true);
-  background.add(clippingRun(checker), checker);
-  ASSERT_NE(background.finish(), nullptr);
-  EXPECT_EQ(background.blendsReduced(), whole.reduced);
-  const std::vector<double> deviations = background.deviations();
-  ASSERT_EQ(deviations.size(), segments.size());
-  for (std::size_t k = 0; k < segments.size(); ++k) EXPECT_EQ(deviations[k], segments[k].blend_deviation) << k;
-  ASSERT_EQ(background.checks().size(), 1u);
-  expectSameResult(background.checks()[0], runs.results()[0]);
+TEST(Concurrency, BackgroundTimingRepairsEachRunAsRunRecheckDoes) {
+  const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
+  const KinematicLimits limits = pumaLimits();
+  const TimingOptions timing = test::blendedTiming(1.5);
+  const RecheckOptions recheck = recheckOptions();
+  std::vector<PathSegment> segments = clippingRun(checker);
+  RunRecheck here(recheck, timing.dt);
+  here.add(segments.size(), checker, measureSpec(checker));
+  SpanTimings timings;
+  RunRecheck::Repair repair{segments, limits, timing};
+  here.check(timings, timings.prepare(segments, 0, limits, timing), repair);
+  ASSERT_GT(repair.reduced, 0) << "the blends do not reach the wall: the test proves nothing";
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    BackgroundTiming background(limits, timing, recheck, /*repair_blends=*/true);
+    background.add(clippingRun(checker), checker, measureSpec(checker));
+    ASSERT_NE(background.finish(), nullptr);
+    EXPECT_EQ(background.blendsReduced(), repair.reduced);
+    const std::vector<double> deviations = background.deviations();
+    ASSERT_EQ(deviations.size(), segments.size());
+    for (std::size_t k = 0; k < segments.size(); ++k) EXPECT_EQ(deviations[k], segments[k].blend_deviation) << k;
+    ASSERT_EQ(background.checks().size(), 1u);
+    expectSameResult(background.checks()[0], here.results()[0]);
+    expectSameMeasures(background.measures()[0], here.measures()[0]);
+  }
+  // Without repair_blends it leaves the corners as given.
+  BackgroundTiming plain(limits, timing, recheck);
+  const std::vector<PathSegment> given = clippingRun(checker);
+  plain.add(given, checker);
+  ASSERT_NE(plain.finish(), nullptr);
+  EXPECT_EQ(plain.blendsReduced(), 0);
+  const std::vector<double> kept = plain.deviations();
+  ASSERT_EQ(kept.size(), given.size());
+  for (std::size_t k = 0; k < given.size(); ++k) EXPECT_EQ(kept[k], given[k].blend_deviation) << k;
+  EXPECT_FALSE(plain.checks()[0]->valid) << "unrepaired, the blends clip the wall";
 }
 
 }  // namespace
