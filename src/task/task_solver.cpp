@@ -124,8 +124,9 @@ class TaskRun {
   std::vector<CheckFailure> aheadFailures(const Trajectory& trajectory, const SpanTimings& runs,
                                           const std::vector<std::pair<int, int>>& ranges,
                                           const std::vector<std::optional<RecheckResult>>& ahead) const;
-  // The runs of `segments` (all the motions') timed and each motion re-checked on its run, here: what the
-  // background timing does while the task plans, where it could not. The checks' time is added to `check_s`.
+  // The runs of `segments` (all the motions') timed, each motion re-checked on its run and each run's blends
+  // repaired (in `segments`), here: what the background timing does while the task plans, where it could not. The
+  // checks' time is added to `check_s`.
   struct AheadWork {
     std::unique_ptr<SpanTimings> timings;
     std::vector<std::optional<RecheckResult>> checks;
@@ -472,7 +473,8 @@ void TaskRun::timeAndCheck() {
   std::vector<bool> motion_valid(motions_.size(), false);
   // Each round's trajectory is checked where it is, not copied into the result first (half a megabyte a round on
   // seed-5); the last round's is moved there.
-  // Most motions were re-checked on their runs as those were timed, in the background while the task planned.
+  // Most motions were re-checked on their runs as those were timed, and the runs' blends repaired, in the background
+  // while the task planned.
   std::unique_ptr<SpanTimings> prepared;
   std::vector<std::optional<RecheckResult>> ahead;
   std::vector<std::optional<MotionMeasures>> measured;  // on the runs, ahead; dropped where blend repair changes a run
@@ -622,20 +624,18 @@ MeasureSpec TaskRun::measureSpec(const PlannedMotion& m) const {
 
 TaskRun::AheadWork TaskRun::timeAndCheckRuns(std::vector<PathSegment>& segments, double& check_s) const {
   auto timings = std::make_unique<SpanTimings>();
-  int blends_reduced = 0;
   RunRecheck runs(recheckOptions(), options_.timing.dt);
   for (const PlannedMotion& m : motions_) runs.add(m.segments.size(), m.checker, measureSpec(m));
+  RunRecheck::Repair repair{segments, options_.limits, options_.timing};
   try {
     const std::size_t timed = timings->prepare(segments, 0, options_.limits, options_.timing);
     const Clock::time_point t0 = Clock::now();
-    RunRecheck::Repair repair{segments, options_.limits, options_.timing};
     runs.check(*timings, timed, repair);
-    blends_reduced = repair.reduced;
     check_s += secondsSince(t0);
   } catch (const InputError&) {
-    // Segments that do not time are reported by the timing that follows.
+    // Segments that do not time are reported by the timing that follows (the corners rounded so far stay so).
   }
-  return {std::move(timings), runs.results(), runs.measures(), blends_reduced};
+  return {std::move(timings), runs.results(), runs.measures(), repair.reduced};
 }
 
 // The first collision of every motion that has one (in order), empty when the trajectory is free. Motions marked

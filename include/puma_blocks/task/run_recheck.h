@@ -1,7 +1,8 @@
 #pragma once
 // A task's motions re-checked run by run as the timing finishes their runs (SpanTimings::prepare), each run sampled
-// on its own: the task can so re-check its motions while it plans the next ones (BackgroundTiming), and the final
-// re-check passes over a motion checked here unless the blend repair changes its run.
+// on its own: the task can so re-check its motions while it plans the next ones (BackgroundTiming), and repair the
+// blends of each run there too; the final re-check passes over a motion checked here unless the blend repair that
+// follows changes its run.
 
 #include <cstddef>
 #include <memory>
