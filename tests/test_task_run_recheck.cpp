@@ -276,6 +276,15 @@ std::vector<PathSegment> clippingRun(const std::shared_ptr<const CollisionChecke
   return polylineSegments(path.waypoints);
 }
 
+// What the repair tests share: the bare seed scene, the Puma's limits, blends up to 1.5 rad, the re-check.
+struct ClippingScene {
+  std::shared_ptr<const CollisionChecker> checker =
+      std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
+  KinematicLimits limits = pumaLimits();
+  TimingOptions timing = test::blendedTiming(1.5);
+  RecheckOptions recheck = recheckOptions();
+};
+
 TEST(SpanTimings, RetimeRunTimesARunAsAFreshPrepareDoes) {
   const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
   const KinematicLimits limits = pumaLimits();
@@ -299,24 +308,21 @@ TEST(SpanTimings, RetimeRunTimesARunAsAFreshPrepareDoes) {
 // The repair made on a run as it is timed (RunRecheck::Repair, ahead) rounds the same corners as the repair of the
 // whole timed trajectory (timeWithBlendRepair), into the same trajectory.
 TEST(RunRecheck, RepairsARunsBlendsAsTheWholeTrajectorysRepairDoes) {
-  const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
-  const KinematicLimits limits = pumaLimits();
-  const TimingOptions timing = test::blendedTiming(1.5);
-  const RecheckOptions recheck = recheckOptions();
-  std::vector<PathSegment> whole_segments = clippingRun(checker);
-  const BlendRepair whole = timeWithBlendRepair(whole_segments, limits, timing, [&](const Trajectory& t, const std::vector<int>&) {
-    const RecheckResult r = recheckTrajectory(*checker, t, 0.0, t.duration(), recheck);
+  const ClippingScene s;
+  std::vector<PathSegment> whole_segments = clippingRun(s.checker);
+  const BlendRepair whole = timeWithBlendRepair(whole_segments, s.limits, s.timing, [&](const Trajectory& t, const std::vector<int>&) {
+    const RecheckResult r = recheckTrajectory(*s.checker, t, 0.0, t.duration(), s.recheck);
     return r.valid ? std::vector<double>{} : std::vector<double>{r.t};
   });
   ASSERT_GT(whole.reduced, 0) << "the blends do not reach the wall: the test proves nothing";
   ASSERT_TRUE(whole.collisions.empty());
 
-  std::vector<PathSegment> segments = clippingRun(checker);
-  RunRecheck runs(recheck, timing.dt);
-  runs.add(segments.size(), checker);
+  std::vector<PathSegment> segments = clippingRun(s.checker);
+  RunRecheck runs(s.recheck, s.timing.dt);
+  runs.add(segments.size(), s.checker);
   SpanTimings timings;
-  RunRecheck::Repair repair{segments, limits, timing};
-  runs.check(timings, timings.prepare(segments, 0, limits, timing), repair);
+  RunRecheck::Repair repair{segments, s.limits, s.timing};
+  runs.check(timings, timings.prepare(segments, 0, s.limits, s.timing), repair);
   EXPECT_EQ(repair.reduced, whole.reduced);
   ASSERT_EQ(segments.size(), whole_segments.size());
   for (std::size_t k = 0; k < segments.size(); ++k)
@@ -324,27 +330,24 @@ TEST(RunRecheck, RepairsARunsBlendsAsTheWholeTrajectorysRepairDoes) {
   ASSERT_TRUE(runs.results()[0].has_value());
   EXPECT_TRUE(runs.results()[0]->valid);
   // The repaired run is the one kept: the timing that follows takes it as it is.
-  const Trajectory taken = timeParameterize(segments, limits, timing, timings);
+  const Trajectory taken = timeParameterize(segments, s.limits, s.timing, timings);
   EXPECT_EQ(timings.reused(), 1);
   ASSERT_EQ(taken.points.size(), whole.trajectory.points.size());
   for (std::size_t i = 0; i < taken.points.size(); ++i) ASSERT_EQ(taken.points[i].q, whole.trajectory.points[i].q) << i;
 }
 
 TEST(Concurrency, BackgroundTimingRepairsEachRunAsRunRecheckDoes) {
-  const auto checker = std::make_shared<const CollisionChecker>(test::seedSceneChecker(0.0, false));
-  const KinematicLimits limits = pumaLimits();
-  const TimingOptions timing = test::blendedTiming(1.5);
-  const RecheckOptions recheck = recheckOptions();
-  std::vector<PathSegment> segments = clippingRun(checker);
-  RunRecheck here(recheck, timing.dt);
-  here.add(segments.size(), checker, measureSpec(checker));
+  const ClippingScene s;
+  std::vector<PathSegment> segments = clippingRun(s.checker);
+  RunRecheck here(s.recheck, s.timing.dt);
+  here.add(segments.size(), s.checker, measureSpec(s.checker));
   SpanTimings timings;
-  RunRecheck::Repair repair{segments, limits, timing};
-  here.check(timings, timings.prepare(segments, 0, limits, timing), repair);
+  RunRecheck::Repair repair{segments, s.limits, s.timing};
+  here.check(timings, timings.prepare(segments, 0, s.limits, s.timing), repair);
   ASSERT_GT(repair.reduced, 0) << "the blends do not reach the wall: the test proves nothing";
   for (int repeat = 0; repeat < 5; ++repeat) {
-    BackgroundTiming background(limits, timing, recheck, /*repair_blends=*/true);
-    background.add(clippingRun(checker), checker, measureSpec(checker));
+    BackgroundTiming background(s.limits, s.timing, s.recheck, /*repair_blends=*/true);
+    background.add(clippingRun(s.checker), s.checker, measureSpec(s.checker));
     ASSERT_NE(background.finish(), nullptr);
     EXPECT_EQ(background.blendsReduced(), repair.reduced);
     const std::vector<double> deviations = background.deviations();
@@ -355,9 +358,9 @@ TEST(Concurrency, BackgroundTimingRepairsEachRunAsRunRecheckDoes) {
     expectSameMeasures(background.measures()[0], here.measures()[0]);
   }
   // Without repair_blends it leaves the corners as given.
-  BackgroundTiming plain(limits, timing, recheck);
-  const std::vector<PathSegment> given = clippingRun(checker);
-  plain.add(given, checker);
+  BackgroundTiming plain(s.limits, s.timing, s.recheck);
+  const std::vector<PathSegment> given = clippingRun(s.checker);
+  plain.add(given, s.checker);
   ASSERT_NE(plain.finish(), nullptr);
   EXPECT_EQ(plain.blendsReduced(), 0);
   const std::vector<double> kept = plain.deviations();
