@@ -177,24 +177,10 @@ KERNEL_INLINE M innerDeep(const F* c, const F* rot, const SphereShape& s, const 
   return deep;
 }
 
-// The answers for W configurations: bit l of the result set when configuration l collides (spheres). With
-// kStopAtAny it returns as soon as some lane is found colliding: the lanes set then collide, the others are
-// undecided. A search for a colliding state needs no more, and most batches it sends collide. With kCertain
-// (and kStopAtAny) it goes on until some lane is certain, where a shape's inner spheres reach deep into a world
-// object (innerDeep), or the world is done; `certain` gets those lanes.
-//
-// With kGrown, each shape's tests against the world are grown by grow->shape[i] and each self pair's by
-// grow->pair[k], and a pair with a joint-angle table counts as apart only where every cell within grow->angle[k]
-// of its angle is (SphereChecker::coverBatch).
-template <bool kStopAtAny = false, bool kCertain = false, bool kGrown = false>
-inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullptr, const Growth* grow = nullptr) {
-  // kCertain without kStopAtAny: every lane's certain contacts with the world (certainBatch); the lanes hit are
-  // then those of the world only.
-  static_assert(!(kGrown && kCertain), "a grown model's contacts are not certain");
-  // Forward kinematics of the frames the shapes hang from, W configurations at once.
+// Forward kinematics of the frames the shapes hang from, W configurations at once, and the shapes' centres.
+KERNEL_INLINE void placeShapes(const SphereModel& m, const double (*q)[W], Frame* frames, F (*centre)[3]) {
   F sq[kDof], cq[kDof];
   for (std::size_t j = 0; j < kDof; ++j) sinCos(q[j], sq[j], cq[j]);
-  Frame frames[RobotModel::kMaxLinks];
   for (std::size_t i = 0; i < m.links.size(); ++i) {
     const SphereLink& l = m.links[i];
     Frame& f = frames[i];
@@ -241,8 +227,26 @@ inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullp
       for (int k = 0; k < 9; ++k) f.r[k] = out[k];
     }
   }
-  F centre[checker_detail::kMaxMovingShapes][3];
   for (std::size_t i = 0; i < m.shapes.size(); ++i) transform(frames[m.shapes[i].frame], m.shapes[i].centre, centre[i]);
+}
+
+// The answers for W configurations: bit l of the result set when configuration l collides (spheres). With
+// kStopAtAny it returns as soon as some lane is found colliding: the lanes set then collide, the others are
+// undecided. A search for a colliding state needs no more, and most batches it sends collide. With kCertain
+// (and kStopAtAny) it goes on until some lane is certain, where a shape's inner spheres reach deep into a world
+// object (innerDeep), or the world is done; `certain` gets those lanes.
+//
+// With kGrown, each shape's tests against the world are grown by grow->shape[i] and each self pair's by
+// grow->pair[k], and a pair with a joint-angle table counts as apart only where every cell within grow->angle[k]
+// of its angle is (SphereChecker::coverBatch).
+template <bool kStopAtAny = false, bool kCertain = false, bool kGrown = false>
+inline M collides(const SphereModel& m, const double (*q)[W], M* certain = nullptr, const Growth* grow = nullptr) {
+  // kCertain without kStopAtAny: every lane's certain contacts with the world (certainBatch); the lanes hit are
+  // then those of the world only.
+  static_assert(!(kGrown && kCertain), "a grown model's contacts are not certain");
+  Frame frames[RobotModel::kMaxLinks];
+  F centre[checker_detail::kMaxMovingShapes][3];
+  placeShapes(m, q, frames, centre);
 
   F a[collision_detail::kMaxSpheresPerShape][3];
   M hit = Ops::none();
@@ -424,6 +428,36 @@ inline std::size_t findCollision(const SphereModel& m, const JointVector* qs, st
   return count;
 }
 
+// The lanes where a shape's inner spheres reach deep into a world object (innerDeep): collides<false, true>'s
+// `certain`, without the sphere tests it runs first. Those add nothing here: an inner sphere lies inside its shape,
+// which the shape's spheres cover, so where it reaches kCertainDepth into an object the spheres reach it too, with
+// kCertainDepth to spare for rounding. Each object is first tested against a box holding the inner spheres' centres
+// (as innerDeep tests them, plus kGateSlack for rounding), the cheap part of innerDeep.
+inline M certainContacts(const SphereModel& m, const double (*q)[W]) {
+  constexpr float kGateSlack = 1e-4f;
+  Frame frames[RobotModel::kMaxLinks];
+  F centre[checker_detail::kMaxMovingShapes][3];
+  placeShapes(m, q, frames, centre);
+  M sure = Ops::none();
+  for (const std::uint8_t i : m.world_order) {
+    const SphereShape& s = m.shapes[i];
+    F rot_buffer[9];
+    const F* rot = nullptr;
+    for (std::uint32_t k = s.world_begin; k < s.world_end; ++k) {
+      const SphereObject& o = m.objects[m.world[k]];
+      const float reach =
+          s.inner_radius + o.padding - static_cast<float>(SphereChecker::kMargin + SphereChecker::kCertainDepth);
+      if (reach <= 0.0f) continue;
+      const M gate = near(centre[i], o, reach + s.inner_offset + kGateSlack, true);
+      if (!Ops::any(Ops::butNot(gate, sure))) continue;
+      if (!rot) rot = shapeRotation(frames[s.frame], s, rot_buffer);
+      sure = Ops::either(sure, Ops::both(gate, innerDeep(centre[i], rot, s, o)));
+      if (Ops::all(sure)) return sure;
+    }
+  }
+  return sure;
+}
+
 // SphereChecker::certainBatch: certain[i] where a contact of qs[i] with the world is certain, for every lane.
 inline void certainBatch(const SphereModel& m, const JointVector* qs, std::size_t count, bool* certain) {
   for (std::size_t begin = 0; begin < count; begin += W) {
@@ -431,8 +465,7 @@ inline void certainBatch(const SphereModel& m, const JointVector* qs, std::size_
     double q[kDof][W];
     bool ok[W];
     loadBatch(qs + begin, n, q, ok);  // an unusable lane is computed at zeros and answered false
-    M deep = Ops::none();
-    collides<false, true>(m, q, &deep);
+    const M deep = certainContacts(m, q);
     for (std::size_t l = 0; l < n; ++l) certain[begin + l] = ok[l] && Ops::lane(deep, l);
   }
 }

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -25,39 +26,72 @@ struct Candidate {
   std::array<JointVector, 2> vias{};
   std::size_t count = 0;  // one or two
 };
-// Candidates whose deep states are looked at in one sphere batch: the AVX2 kernel's lanes (callgrind of seed-5,
-// instructions: 325.0 M with 8, 325.1 M with 16, 325.2 M with 32; 331.9 M without; three states a candidate, 328.3 M).
-constexpr std::size_t kAhead = 8;
+// Candidates whose deep states certainAhead looks at together, a chunk's (callgrind of seed-5's solveTask on one
+// thread, instructions: 197.9 M with 16, 196.6 M with 32, 196.4 M with 64; 205.3 M with 8 and one state a
+// candidate before). Each round's batch then fills more of the sphere kernel's lanes.
+constexpr std::size_t kAhead = 32;
 
-// The state of a candidate most likely deep in the obstacle it meets: its via point, or with two the middle of
-// the motion between them, as ArmMotionValidator::screenPolyline places it (the state i / n of that motion).
-JointVector deepProbe(const ArmMotionValidator& screen, const Candidate& c) {
-  if (c.count < 2) return c.vias[0];
-  const JointVector& x = c.vias[0];
-  const JointVector& y = c.vias[1];
+// The states of a candidate that certainAhead looks at, in turn: the state i / n (rounded as the screen rounds
+// it) a fraction `f` along edge e of its path from -> vias -> to, as ArmMotionValidator::screenPolyline and the
+// motion checks place it, or its via point (f < 0). Nullopt where that motion has no such interior state.
+struct Probe {
+  std::size_t edge;  // 0: from -> first via, and so on
+  double f;
+};
+// Most candidates pass through an obstacle, and most of those with some state of the screen's deep in it. The
+// first probe is the one state most likely so (the via point; with two, the middle of the motion between them).
+// Of seed-5's candidates it left (2,513 with one via point, 1,190 with two) the screen found a certain contact in
+// 99 % and 94 %; the rounds after it take the screen's states in the order that leaves the fewest unsettled
+// (counted there: 1,317, 541, 213 left of the 2,513; 820, 542, 366 of the 1,190). Rounds measured, solveTask's
+// instructions: 200.3 M with 2, 197.3 M with 3, 196.6 M with 4, 196.5 M with 5, 197.9 M with 7.
+constexpr std::size_t kProbeRounds = 4;
+constexpr std::array<Probe, kProbeRounds> kOneViaProbes{{{0, -1.0}, {0, 0.5}, {1, 0.5}, {0, 0.25}}};
+constexpr std::array<Probe, kProbeRounds> kTwoViaProbes{{{1, 0.5}, {0, 0.75}, {2, 0.25}, {1, 0.25}}};
+
+std::optional<JointVector> probeState(const ArmMotionValidator& screen, const JointVector& from, const JointVector& to,
+                                      const Candidate& c, std::size_t round) {
+  const Probe p = (c.count < 2 ? kOneViaProbes : kTwoViaProbes)[round];
+  const JointVector& x = p.edge == 0 ? from : c.vias[p.edge - 1];
+  const JointVector& y = p.edge == c.count ? to : c.vias[p.edge];
+  if (p.f < 0.0) return y;
   const unsigned int n = screen.stepCount(x, y);
-  const auto i = static_cast<unsigned int>(std::lround(0.5 * n));
-  if (i == 0 || i >= n) return x;
+  const auto i = static_cast<unsigned int>(p.f * n + 0.5);
+  if (i == 0 || i >= n) return std::nullopt;
   const double t = static_cast<double>(i) / n;
   JointVector q{};
   for (std::size_t j = 0; j < kDof; ++j) q[j] = x[j] + (y[j] - x[j]) * t;
   return q;
 }
 
-// certain[k]: candidates[first + k] has a certain collision at its deep probe (k < kAhead).
-void certainAhead(const ArmMotionValidator& screen, const std::vector<Candidate>& candidates, std::size_t first,
-                  std::array<bool, kAhead>& certain) {
-  std::array<JointVector, kAhead> probes{};
+// certain[k]: candidates[first + k] has a certain collision (k < kAhead) at one of the states probeState gives it.
+// Each round sends one state of each candidate still unsettled, in one sphere batch: a batch over many candidates
+// costs a state a lane, where the screen of one candidate costs a batch. Such a state is one the screen and the
+// motion checks would find colliding too, so the same candidate is kept.
+void certainAhead(const ArmMotionValidator& screen, const JointVector& from, const JointVector& to,
+                  const std::vector<Candidate>& candidates, std::size_t first, std::array<bool, kAhead>& certain) {
   const std::size_t n = std::min(kAhead, candidates.size() - first);
-  for (std::size_t k = 0; k < n; ++k) probes[k] = deepProbe(screen, candidates[first + k]);
   certain.fill(false);
-  screen.spheres()->certainBatch(probes.data(), n, certain.data());
+  for (std::size_t round = 0; round < kProbeRounds; ++round) {
+    std::array<JointVector, kAhead> probes{};
+    std::array<std::size_t, kAhead> of{};
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (certain[k]) continue;
+      if (const std::optional<JointVector> q = probeState(screen, from, to, candidates[first + k], round)) {
+        probes[count] = *q;
+        of[count++] = k;
+      }
+    }
+    if (count == 0) continue;
+    std::array<bool, kAhead> deep{};
+    screen.spheres()->certainBatch(probes.data(), count, deep.data());
+    for (std::size_t b = 0; b < count; ++b) certain[of[b]] = certain[of[b]] || deep[b];
+  }
 }
 
-// Candidates a parallelFor index takes: four of certainAhead's batches. Chunks start at multiples of kAhead, so
-// the batches hold the candidates they hold on one thread.
-constexpr std::size_t kChunk = 4 * kAhead;
-static_assert(kChunk % kAhead == 0);
+// Candidates a parallelFor index takes. Chunks start at multiples of kAhead, so certainAhead's batches hold the
+// candidates they hold on one thread.
+constexpr std::size_t kChunk = kAhead;
 
 // The OMPL states a chunk checks its candidates' motions with: the ends, and up to two via points.
 struct ChunkStates {
@@ -177,11 +211,9 @@ std::optional<std::vector<JointVector>> viaPointPath(const ob::SpaceInformation&
       std::array<bool, kAhead> certain{};
       for (std::size_t i = begin; i < end && i < first_valid.load(std::memory_order_acquire); ++i) {
         if (std::chrono::steady_clock::now() > deadline) break;
-        // Most candidates pass through an obstacle, and most of those with one state of them deep in it: one
-        // sphere batch over one such state of each of the next kAhead candidates rejects them without a screen
-        // of their own. That state is one the screen and the motion checks would find colliding too, so the same
-        // candidate is kept.
-        if (screened && (i - begin) % kAhead == 0) certainAhead(*options.screen, candidates, i, certain);
+        // Most candidates pass through an obstacle with a state of theirs deep in it: certainAhead's batches over
+        // the next kAhead candidates reject those without a screen of their own.
+        if (screened && (i - begin) % kAhead == 0) certainAhead(*options.screen, from, to, candidates, i, certain);
         if (screened && certain[(i - begin) % kAhead]) continue;
         if (!candidateValid(si, from, to, candidates[i], options.screen, screened, states)) continue;
         std::size_t known = first_valid.load(std::memory_order_acquire);
