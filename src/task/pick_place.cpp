@@ -320,10 +320,14 @@ class GraspSearch {
     const JointVector& contact = lines->in.back().qTo();
     if (!in_.isValid(contact) || !out_.isValid(contact)) return rejected(rejected_.line_collides);
     const StateChecker screen = c_.options->plan.checker;
-    for (const ToolLine& line : lines->in)
-      if (!line.valid(in_, step, screen)) return rejected(rejected_.line_collides);
-    for (const ToolLine& line : lines->out)
-      if (!line.valid(out_, step, screen)) return rejected(rejected_.line_collides);
+    if (g.kind == GraspKind::TopDown && lines->in.size() == 1 && lines->out.size() == 1) {  // in and back out
+      if (!lines->in.front().validThereAndBack(in_, out_, step, screen)) return rejected(rejected_.line_collides);
+    } else {
+      for (const ToolLine& line : lines->in)
+        if (!line.valid(in_, step, screen)) return rejected(rejected_.line_collides);
+      for (const ToolLine& line : lines->out)
+        if (!line.valid(out_, step, screen)) return rejected(rejected_.line_collides);
+    }
     if (g.kind != GraspKind::TopDown && !departure_.isValid(lines->departure())) return rejected(rejected_.approach);
     return lines;
   }

@@ -88,19 +88,28 @@ JointVector ToolLine::at(double s) const {
 
 ToolLine ToolLine::reversed() const { return ToolLine(*model_, to_, from_, branch_, q_to_, q_from_); }
 
-std::vector<JointVector> ToolLine::sample(const CollisionChecker& checker, double max_step) const {
+int ToolLine::sampleIntervals(const CollisionChecker& checker, double max_step) const {
   double sweep = 0.0;
   for (std::size_t j = 0; j < kDof; ++j) sweep += std::abs(q_to_[j] - q_from_[j]) * checker.jointReach()[j];
   // The joint path is not straight, so sample twice as densely as a straight joint motion would need.
-  const int n = std::max(2, static_cast<int>(std::ceil(2.0 * sweep / max_step)));
+  return std::max(2, static_cast<int>(std::ceil(2.0 * sweep / max_step)));
+}
+
+std::vector<JointVector> ToolLine::samples(int n) const {
   std::vector<JointVector> out;
   out.reserve(static_cast<std::size_t>(n) + 1);
   for (int i = 0; i <= n; ++i) out.push_back(at(static_cast<double>(i) / n));
   return out;
 }
 
-bool ToolLine::valid(const CollisionChecker& checker, double max_step, StateChecker screen) const {
-  const std::vector<JointVector> qs = sample(checker, max_step);
+std::vector<JointVector> ToolLine::sample(const CollisionChecker& checker, double max_step) const {
+  return samples(sampleIntervals(checker, max_step));
+}
+
+namespace {
+
+// Whether every state of qs is collision-free on `checker`'s scene (ToolLine::valid).
+bool statesValid(const CollisionChecker& checker, const std::vector<JointVector>& qs, StateChecker screen) {
   std::unique_ptr<bool[]> free;
   if (screen == StateChecker::Spheres) {
     // Measured on seed-5: the spheres flag none of the 2,534 samples of its 32 lines, which FCL took 12 M
@@ -116,6 +125,21 @@ bool ToolLine::valid(const CollisionChecker& checker, double max_step, StateChec
   for (std::size_t i = 0; i < qs.size(); ++i)
     if (!(free && free[i]) && !checker.isValid(qs[i])) return false;
   return true;
+}
+
+}  // namespace
+
+bool ToolLine::valid(const CollisionChecker& checker, double max_step, StateChecker screen) const {
+  return statesValid(checker, sample(checker, max_step), screen);
+}
+
+bool ToolLine::validThereAndBack(const CollisionChecker& there, const CollisionChecker& back, double max_step,
+                                 StateChecker screen) const {
+  // The inverse kinematics of the samples costs more than their checks (seed-5: 3,040 solves, 11 M instructions,
+  // and the way back asked for the same states again).
+  const std::vector<JointVector> qs =
+      samples(std::max(sampleIntervals(there, max_step), sampleIntervals(back, max_step)));
+  return statesValid(there, qs, screen) && statesValid(back, qs, screen);
 }
 
 }  // namespace puma_blocks

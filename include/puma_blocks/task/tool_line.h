@@ -38,12 +38,20 @@ class ToolLine {
   /// samples go through the sphere model first and the checker is asked only about those it flags: the same
   /// answer (the spheres never call free what collides), in one batch instead of a narrow phase a sample.
   bool valid(const CollisionChecker& checker, double max_step, StateChecker screen = StateChecker::Fcl) const;
+  /// Whether the line is valid on `there` and, travelled backwards (reversed()), on `back`: a top-down grasp's way
+  /// in and out. The line is sampled once, as densely as the denser of the two scenes' samplings (a held block
+  /// reaches farther), and those samples are checked on both.
+  bool validThereAndBack(const CollisionChecker& there, const CollisionChecker& back, double max_step,
+                         StateChecker screen = StateChecker::Fcl) const;
 
  private:
   ToolLine(const RobotModel& model, const Pose& from, const Pose& to, const IkBranch& branch, const JointVector& q_from,
            const JointVector& q_to)
       : model_(&model), from_(from), to_(to), branch_(branch), q_from_(q_from), q_to_(q_to) {}
   std::optional<JointVector> solve(double s) const;
+  // How many intervals sample() cuts the line into on `checker`'s scene, and the samples for n of them.
+  int sampleIntervals(const CollisionChecker& checker, double max_step) const;
+  std::vector<JointVector> samples(int n) const;
 
   const RobotModel* model_;
   Pose from_, to_;
